@@ -1,0 +1,44 @@
+#pragma once
+// Adaptive window length: longer for a distant UAV (fewer points per scan), shorter for a fast one
+// (motion blur), clamped to the tracker's range.
+
+#include <string>
+
+#include "uavtrack/core/config_error.hpp"
+
+namespace uavtrack::core {
+
+struct WindowRange {
+  int min_scans = 1;
+  int max_scans = 5;
+};
+ConfigErrors validate(const WindowRange& r, const std::string& prefix, int capacity);
+
+struct WindowPolicyConfig {
+  double points_at_4m = 40.0;     // N_4: points on the UAV in one scan at 4 m
+  double min_points = 4.0;        // the window must still hold this many points at d_max
+  double uav_size_m = 0.4;        // largest dimension of the UAV
+  double max_blur_fraction = 0.5; // motion over the window at most this fraction of the UAV size
+  double scan_period_s = 0.01;
+  bool speed_term = true;         // false: distance only, as in the paper's Eq. 4
+};
+ConfigErrors validate(const WindowPolicyConfig& c, const std::string& prefix = "window_policy");
+
+// N_d = 16 N_4 / d^2: points on the UAV per scan at distance d  (paper Eq. 5)
+double points_at_distance(double points_at_4m, double distance_m);
+
+// d_max: the distance at which I_max scans still yield min_points, from I_max N_d = min_points
+// (paper Eq. 6): d_max = 4 sqrt(I_max N_4 / min_points).
+double max_distance(const WindowPolicyConfig& c, const WindowRange& r);
+
+// I = I_min + (I_max - I_min) d / d_max  (paper Eq. 4), unclamped.
+double distance_window(const WindowRange& r, double distance_m, double d_max);
+
+// Longest window whose motion blur speed * I * T stays within max_blur_fraction * uav_size.
+double speed_window(const WindowPolicyConfig& c, double speed_mps);
+
+// The window length to use: min(Eq. 4, speed bound), rounded, clamped to [I_min, I_max].
+int window_length(const WindowPolicyConfig& c, const WindowRange& r, double distance_m,
+                  double speed_mps);
+
+}  // namespace uavtrack::core

@@ -1,0 +1,41 @@
+#include "uavtrack/core/config_error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace uavtrack::core {
+
+std::string ConfigError::message() const {
+  return parameter + " = " + value + " is out of range; allowed: " + allowed;
+}
+
+namespace {
+template <typename T>
+std::string text(T v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+void check_range(ConfigErrors& errors, const std::string& parameter, double value, double lo,
+                 double hi) {
+  if (std::isfinite(value) && value >= lo && value <= hi) return;
+  errors.push_back({parameter, "[" + text(lo) + ", " + text(hi) + "]", text(value)});
+}
+
+void check_range(ConfigErrors& errors, const std::string& parameter, int value, int lo, int hi) {
+  if (value >= lo && value <= hi) return;
+  errors.push_back({parameter, "[" + text(lo) + ", " + text(hi) + "] (integer)", text(value)});
+}
+
+std::string describe(const ConfigErrors& errors) {
+  std::string out;
+  for (const auto& e : errors) {
+    if (!out.empty()) out += '\n';
+    out += e.message();
+  }
+  return out;
+}
+
+}  // namespace uavtrack::core

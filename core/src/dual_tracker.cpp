@@ -1,0 +1,395 @@
+#include "uavtrack/core/dual_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "uavtrack/core/ekf_ctrv.hpp"
+#include "uavtrack/core/gather.hpp"
+#include "uavtrack/core/gating.hpp"
+#include "uavtrack/core/gaussian_filter.hpp"
+#include "uavtrack/core/kf_cv.hpp"
+
+namespace uavtrack::core {
+
+const char* to_string(TrackStatus s) {
+  switch (s) {
+    case TrackStatus::waiting:
+      return "waiting";
+    case TrackStatus::tracking:
+      return "tracking";
+    case TrackStatus::coasting:
+      return "coasting";
+    case TrackStatus::lost:
+      return "lost";
+  }
+  return "unknown";
+}
+
+ConfigErrors validate(const DualTrackerConfig& c) {
+  ConfigErrors e;
+  const auto append = [&e](ConfigErrors more) { e.insert(e.end(), more.begin(), more.end()); };
+  check_range(e, "window_capacity", c.window_capacity, 1, 1000);
+  append(validate(c.ast, "ast", c.window_capacity));
+  append(validate(c.adt, "adt", c.window_capacity));
+  check_range(e, "search_radius_m", c.search_radius_m, 0.0, 10.0);
+  check_range(e, "search_sigma", c.search_sigma, 0.0, 10.0);
+  check_range(e, "max_search_radius_m", c.max_search_radius_m, 0.01, 20.0);
+  check_range(e, "min_points", c.min_points, 1, 100000);
+  check_range(e, "gate_probability", c.gate_probability, 0.5, 1.0 - 1e-12);
+  check_range(e, "lost_after_s", c.lost_after_s, 0.0, 3600.0);
+  check_range(e, "cell_size_m", c.cell_size_m, 0.05, 10.0);
+  check_range(e, "bootstrap_scans", c.bootstrap_scans, 0, 10000);
+  append(validate(c.weighting));
+  append(validate(c.noise));
+  append(validate(c.process));
+  append(validate(c.initial));
+  append(validate(c.window_policy));
+  return e;
+}
+
+DualTrackerConfig baseline_config(int scans, MotionModel model) {
+  DualTrackerConfig c;
+  c.model = model;
+  c.estimators = Estimators::ast_only;
+  c.ast = {scans, scans};
+  c.window_policy.speed_term = false;
+  return c;
+}
+
+namespace {
+
+// The tracking part over a shared scan window, for one motion model.
+class ModelTracker {
+ public:
+  virtual ~ModelTracker() = default;
+  virtual void start(const Kinematics& k) = 0;
+  virtual void reset() = 0;
+  virtual bool active() const = 0;
+  virtual int scans_tracked() const = 0;
+  virtual Kinematics estimate() const = 0;
+  // Fills out for the scan at t, which the window holds as its newest.
+  virtual void track(const ScanWindow& window, TimeNs t, TrackState& out, TrackerCounters& n) = 0;
+};
+
+template <typename Model>
+struct Estimator {
+  Gaussian<Model> filter;
+  WindowRange range;
+  bool active = false;
+  int window = 1;
+  EstimatorReport report;
+};
+
+// A Gaussian over (position, velocity) as the state of Model: the CTRV speed and heading follow from
+// the planar velocity by the Jacobian of (|v|, atan2(vy, vx)); the turn rate starts at 0.
+template <typename Model>
+Gaussian<Model> from_kinematics(const Kinematics& k, const InitialUncertainty& u) {
+  Gaussian<Model> g;
+  g.x = Model::from_kinematics(k.position, k.velocity);
+  if constexpr (std::is_same_v<Model, KfCv>) {
+    g.P = k.covariance;
+  } else {
+    const double vx = k.velocity.x(), vy = k.velocity.y();
+    const double s2 = std::max(vx * vx + vy * vy, 1e-6), s = std::sqrt(s2);
+    Eigen::Matrix<double, EkfCtrv::kDim, 6> J = Eigen::Matrix<double, EkfCtrv::kDim, 6>::Zero();
+    J.topLeftCorner<3, 3>().setIdentity();
+    J(EkfCtrv::kV, 3) = vx / s;
+    J(EkfCtrv::kV, 4) = vy / s;
+    J(EkfCtrv::kYaw, 3) = -vy / s2;
+    J(EkfCtrv::kYaw, 4) = vx / s2;
+    J(EkfCtrv::kVz, 5) = 1.0;
+    g.P = J * k.covariance * J.transpose();
+    const double yaw_max = u.yaw_rad * u.yaw_rad;  // a hover says nothing of heading
+    if (g.P(EkfCtrv::kYaw, EkfCtrv::kYaw) > yaw_max) {
+      g.P.row(EkfCtrv::kYaw).setZero();
+      g.P.col(EkfCtrv::kYaw).setZero();
+      g.P(EkfCtrv::kYaw, EkfCtrv::kYaw) = yaw_max;
+    }
+    g.P(EkfCtrv::kYawRate, EkfCtrv::kYawRate) = u.yaw_rate_radps * u.yaw_rate_radps;
+  }
+  return g;
+}
+
+Kinematics start_kinematics(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                            const InitialUncertainty& u) {
+  Kinematics k{p, v, Eigen::Matrix<double, 6, 6>::Zero()};
+  k.covariance.diagonal() << Eigen::Vector3d::Constant(u.position_m * u.position_m),
+      Eigen::Vector3d::Constant(u.velocity_mps * u.velocity_mps);
+  return k;
+}
+
+template <typename Model>
+class TrackerImpl final : public ModelTracker {
+ public:
+  explicit TrackerImpl(const DualTrackerConfig& c)
+      : c_(c),
+        gate_(chi_square_gate(c.gate_probability, 3)),
+        radius_(c.search_radius_m > 0.0 ? c.search_radius_m : 0.5 * c.window_policy.uav_size_m) {
+    est_[0].range = c.ast;
+    est_[1].range = c.adt;
+    est_[0].active = c.estimators != Estimators::adt_only;
+    est_[1].active = c.estimators != Estimators::ast_only;
+  }
+
+  void start(const Kinematics& k) override {
+    fused_ = from_kinematics<Model>(k, c_.initial);
+    for (auto& e : est_) {
+      e.filter = fused_;
+      e.window = window_length(c_.window_policy, e.range, k.position.norm(), k.velocity.norm());
+    }
+    omega_ = 0.5;
+    status_ = TrackStatus::tracking;
+    track_started_ = false;  // its time is the next scan's
+    scans_tracked_ = 0;
+  }
+
+  void reset() override { status_ = TrackStatus::waiting; }
+  bool active() const override {
+    return status_ == TrackStatus::tracking || status_ == TrackStatus::coasting;
+  }
+  int scans_tracked() const override { return scans_tracked_; }
+  Kinematics estimate() const override { return kinematics(fused_); }
+
+  void track(const ScanWindow& window, TimeNs t, TrackState& out, TrackerCounters& n) override {
+    if (!active()) {
+      out.status = status_;
+      return;
+    }
+    double dt = 0.0;
+    if (!track_started_) {
+      track_started_ = true;
+      last_measured_t_ = t;
+    } else {
+      dt = to_seconds(t - track_t_);
+    }
+    track_t_ = t;
+    ++scans_tracked_;
+
+    // The fused estimate, predicted to this scan, centres both searches.
+    Gaussian<Model> centre = fused_;
+    if (dt > 0.0) predict(centre, dt, c_.process);
+    bool any_measured = false;
+    for (auto& e : est_) {
+      e.report = EstimatorReport{};
+      if (!e.active) continue;
+      if (dt > 0.0) predict(e.filter, dt, c_.process);
+      measure_into(window, e, centre, t, n);
+      any_measured = any_measured || e.report.measured;
+    }
+
+    fuse_estimators();
+    feed_back(any_measured);
+    update_status(any_measured, t, n);
+    adapt_windows();
+    report(out);
+  }
+
+ private:
+  void measure_into(const ScanWindow& window, Estimator<Model>& e, const Gaussian<Model>& centre,
+                    TimeNs t_scan, TrackerCounters& n) {
+    const Kinematics k = kinematics(centre);
+    const double sigma = std::sqrt(std::max(0.0, k.covariance.template topLeftCorner<3, 3>().trace() / 3.0));
+    GatherQuery q;
+    q.centre = k.position;
+    q.velocity = k.velocity;
+    q.motion_compensated = c_.motion_compensated_search;
+    q.radius_m = std::min(c_.max_search_radius_m, radius_ + c_.search_sigma * sigma);
+    q.scans = e.window;
+    q.t_scan = t_scan;
+    q.horizon_s = e.window * c_.window_policy.scan_period_s;
+    const WeightedMean mean = gather(window, q, c_.weighting);
+    e.report.active = true;
+    e.report.window_scans = e.window;
+    e.report.points = mean.count();
+    if (mean.count() < c_.min_points) return;
+    Measurement m = make_measurement(mean, c_.noise);
+    if (!c_.lag_compensation) m.tau_s = 0.0;
+    const UpdateOutcome u = update(e.filter, m, gate_);
+    e.report.nis = u.nis;
+    e.report.measured = u.accepted;
+    e.report.gated_out = !u.accepted;
+    if (!u.accepted) ++n.gated_out;
+  }
+
+  void fuse_estimators() {
+    Estimator<Model>& a = est_[0];
+    Estimator<Model>& b = est_[1];
+    if (a.active && b.active) {
+      // Express b relative to a so that angles fuse across the +-pi wrap.
+      const typename Model::Vec xb = a.filter.x + Model::difference(b.filter.x, a.filter.x);
+      const Fused<Model::kDim> f = fuse<Model::kDim>(c_.fusion, a.filter.x, a.filter.P, xb, b.filter.P);
+      fused_.x = f.x;
+      fused_.P = f.P;
+      Model::normalize(fused_.x);
+      omega_ = f.omega;
+    } else {
+      fused_ = a.active ? a.filter : b.filter;
+      omega_ = a.active ? 1.0 : 0.0;
+    }
+  }
+
+  void feed_back(bool any_measured) {
+    for (auto& e : est_) {
+      if (!e.active) continue;
+      const bool take = c_.feedback == Feedback::overwrite ||
+                        (c_.feedback == Feedback::reseed_unmeasured && any_measured && !e.report.measured);
+      if (take) e.filter = fused_;
+    }
+  }
+
+  void update_status(bool any_measured, TimeNs t, TrackerCounters& n) {
+    const bool healthy = fused_.x.allFinite() && fused_.P.allFinite();
+    if (any_measured && healthy) {
+      last_measured_t_ = t;
+      status_ = TrackStatus::tracking;
+    } else if (!healthy || to_seconds(t - last_measured_t_) > c_.lost_after_s) {
+      status_ = TrackStatus::lost;
+      ++n.tracks_lost;
+    } else {
+      status_ = TrackStatus::coasting;
+    }
+  }
+
+  void adapt_windows() {
+    const double d = Model::position(fused_.x).norm(), v = Model::velocity(fused_.x).norm();
+    for (auto& e : est_) e.window = window_length(c_.window_policy, e.range, d, v);
+  }
+
+  void report(TrackState& out) const {
+    out.status = status_;
+    out.ast = est_[0].report;
+    out.adt = est_[1].report;
+    out.omega = omega_;
+    if (status_ == TrackStatus::lost) return;
+    const Kinematics k = kinematics(fused_);
+    out.has_estimate = true;
+    out.position = k.position;
+    out.velocity = k.velocity;
+    out.covariance = k.covariance;
+    out.speed_mps = k.velocity.norm();
+    if constexpr (std::is_same_v<Model, EkfCtrv>) {
+      out.has_heading = true;
+      out.heading_rad = fused_.x[EkfCtrv::kYaw];
+      out.turn_rate_radps = fused_.x[EkfCtrv::kYawRate];
+    }
+  }
+
+  DualTrackerConfig c_;
+  double gate_;
+  double radius_;
+  Estimator<Model> est_[2];  // AST, ADT
+  Gaussian<Model> fused_;
+  double omega_ = 0.5;
+  TrackStatus status_ = TrackStatus::waiting;
+  bool track_started_ = false;
+  int scans_tracked_ = 0;
+  TimeNs track_t_ = 0;
+  TimeNs last_measured_t_ = 0;
+};
+
+const DualTrackerConfig& validated(const DualTrackerConfig& c) {
+  const ConfigErrors errors = validate(c);
+  if (!errors.empty()) throw std::invalid_argument(describe(errors));
+  return c;
+}
+
+}  // namespace
+
+// The scan window is shared by the model trackers. A CTRV track cannot learn its heading from a
+// start at rest (the velocity Jacobian in yaw vanishes at v = 0), so an EKF track begins on the
+// constant-velocity filter and moves to CTRV after bootstrap_scans scans.
+class DualTracker::Impl {
+ public:
+  explicit Impl(const DualTrackerConfig& c)
+      : c_(validated(c)),
+        window_(c.window_capacity, c.cell_size_m),
+        cv_(std::make_unique<TrackerImpl<KfCv>>(c)),
+        current_(cv_.get()) {
+    if (c.model == MotionModel::ekf_ctrv) ctrv_ = std::make_unique<TrackerImpl<EkfCtrv>>(c);
+  }
+
+  bool start(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    if (!p.allFinite() || !v.allFinite()) return false;
+    const Kinematics k = start_kinematics(p, v, c_.initial);
+    reset();
+    current_ = ctrv_ && c_.bootstrap_scans == 0 ? ctrv_.get() : cv_.get();
+    current_->start(k);
+    ++counters_.tracks_started;
+    return true;
+  }
+
+  void reset() {
+    cv_->reset();
+    if (ctrv_) ctrv_->reset();
+  }
+
+  TrackState step(const ScanView& scan) {
+    TrackState out;
+    out.t_ns = scan.t_ns;
+    if (have_scan_ && scan.t_ns <= last_scan_t_) {
+      ++counters_.scans_rejected;
+      out.scan_rejected = true;
+      out.scan_index = counters_.scans;
+      out.status = status_;
+      return out;
+    }
+    have_scan_ = true;
+    last_scan_t_ = scan.t_ns;
+    window_.push(scan);
+    ++counters_.scans;
+    out.scan_index = counters_.scans;
+    if (current_ == cv_.get() && ctrv_ && cv_->active() &&
+        cv_->scans_tracked() >= c_.bootstrap_scans) {
+      ctrv_->start(cv_->estimate());
+      cv_->reset();
+      current_ = ctrv_.get();  // its first step makes no prediction
+    }
+    current_->track(window_, scan.t_ns, out, counters_);
+    status_ = out.status;
+    return out;
+  }
+
+  const DualTrackerConfig& config() const { return c_; }
+  TrackerCounters counters() const {
+    TrackerCounters t = counters_;
+    t.points = window_.counters();
+    return t;
+  }
+
+ private:
+  DualTrackerConfig c_;
+  ScanWindow window_;
+  std::unique_ptr<ModelTracker> cv_;
+  std::unique_ptr<ModelTracker> ctrv_;  // only for the EKF
+  ModelTracker* current_;               // the one that runs the track
+  TrackStatus status_ = TrackStatus::waiting;
+  bool have_scan_ = false;
+  TimeNs last_scan_t_ = 0;
+  TrackerCounters counters_;
+};
+
+DualTracker::DualTracker(const DualTrackerConfig& config)
+    : impl_(std::make_unique<Impl>(config)) {}
+DualTracker::~DualTracker() = default;
+DualTracker::DualTracker(DualTracker&&) noexcept = default;
+DualTracker& DualTracker::operator=(DualTracker&&) noexcept = default;
+
+bool DualTracker::start(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  return impl_->start(p, v);
+}
+void DualTracker::reset() { impl_->reset(); }
+TrackState DualTracker::step(const ScanView& scan) noexcept {
+  try {
+    return impl_->step(scan);
+  } catch (...) {  // only allocation can throw inside; report the scan as rejected
+    TrackState s;
+    s.t_ns = scan.t_ns;
+    s.scan_rejected = true;
+    return s;
+  }
+}
+const DualTrackerConfig& DualTracker::config() const { return impl_->config(); }
+TrackerCounters DualTracker::counters() const { return impl_->counters(); }
+
+}  // namespace uavtrack::core

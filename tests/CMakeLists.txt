@@ -1,0 +1,19 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(uavtrack_catch_main STATIC catch_main.cpp)
+target_link_libraries(uavtrack_catch_main PUBLIC Catch2::Catch2)
+
+# uavtrack_add_test(NAME source.cpp LIBS lib...): one test executable per unit under test.
+function(uavtrack_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE uavtrack_catch_main ${ARG_LIBS})
+  uavtrack_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+endfunction()
+
+add_subdirectory(core)
+if(NOT UAVTRACK_SKIP_DRIVER)  # TEMP
+  add_subdirectory(driver)
+endif()

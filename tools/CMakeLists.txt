@@ -1,0 +1,4 @@
+add_library(uavtrack_synthetic STATIC synthetic/synthetic_stream.cpp)
+target_include_directories(uavtrack_synthetic PUBLIC synthetic)
+target_link_libraries(uavtrack_synthetic PUBLIC uavtrack_core)
+uavtrack_warnings(uavtrack_synthetic)
