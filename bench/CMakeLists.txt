@@ -1,1 +1,9 @@
-# benchmarks
+# Benchmarks behind `uavtrack bench`; they print figures and never assert timings.
+add_library(uavtrack_bench STATIC reference_tracker.cpp tracker_bench.cpp)
+target_include_directories(uavtrack_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavtrack_bench PUBLIC uavtrack_core uavtrack_synthetic)
+uavtrack_warnings(uavtrack_bench)
+
+# Replaces the global operator new to count allocations: linked into the program only.
+add_library(uavtrack_alloc_counter OBJECT alloc_counter.cpp)
+uavtrack_warnings(uavtrack_alloc_counter)

@@ -50,8 +50,9 @@ ScanGrid::Cell& ScanGrid::find_or_insert(std::uint64_t key) {
 void ScanGrid::build(std::span<const Point> points) {
   // Load factor at most 1/2, so probing always ends on a free slot.
   const std::size_t want = std::bit_ceil(std::max<std::size_t>(16, 2 * points.size()));
+  // Resized to 4x the scan when too small, so a slightly larger scan does not resize it again.
   if (table_.size() < want) {
-    table_.assign(want, Cell{});
+    table_.assign(2 * want, Cell{});
     generation_ = 0;
   }
   if (++generation_ == 0) {  // wrapped: clear once every 2^32 builds
@@ -59,6 +60,12 @@ void ScanGrid::build(std::span<const Point> points) {
     generation_ = 1;
   }
   used_slots_.clear();
+  if (points_.capacity() < points.size()) {  // headroom: scans vary in size from one to the next
+    const std::size_t room = points.size() + points.size() / 2;
+    points_.reserve(room);
+    slot_of_.reserve(room);
+    used_slots_.reserve(room);
+  }
   slot_of_.resize(points.size());
   points_.resize(points.size());
 
