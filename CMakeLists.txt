@@ -11,6 +11,7 @@ endif()
 
 option(UAVTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UAVTRACK_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(UAVTRACK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 if(UAVTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -26,12 +27,17 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(core)
-if(NOT UAVTRACK_SKIP_DRIVER)  # TEMP during integration
-  add_subdirectory(driver)
-endif()
+add_subdirectory(driver)
+add_subdirectory(driver/pcap)
 add_subdirectory(tools)
 add_subdirectory(bench)
+add_subdirectory(daemon/pipeline)
+add_subdirectory(daemon/replay)
 add_subdirectory(daemon)
+
+if(UAVTRACK_FUZZ)
+  add_subdirectory(fuzz/driver)
+endif()
 
 if(UAVTRACK_BUILD_TESTS)
   enable_testing()

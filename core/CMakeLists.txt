@@ -6,8 +6,10 @@ add_library(uavtrack_core STATIC
   src/gating.cpp
   src/kf_cv.cpp
   src/motion_noise.cpp
+  src/scan_assembler.cpp
   src/scan_grid.cpp
   src/scan_window.cpp
+  src/trajectory_error.cpp
   src/weighting.cpp
   src/window_policy.cpp
 )

@@ -10,6 +10,10 @@ packages=(
   libcli11-dev       # uavtrack command line
   catch2             # tests (v2.13)
   libnanoflann-dev   # bench: KD-tree of the reference implementation
+  libpcap-dev        # replay and record of captures
+  tcpdump            # tests: captures written by the real tool
+  wireshark-common   # tests: editcap converts captures to pcapng
+  clang-14 libclang-rt-14-dev  # libFuzzer targets
 )
 
 missing=()

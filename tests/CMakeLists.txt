@@ -14,6 +14,6 @@ function(uavtrack_add_test name source)
 endfunction()
 
 add_subdirectory(core)
-if(NOT UAVTRACK_SKIP_DRIVER)  # TEMP
-  add_subdirectory(driver)
-endif()
+add_subdirectory(driver)
+add_subdirectory(pcap)
+add_subdirectory(pipeline)

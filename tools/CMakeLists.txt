@@ -2,3 +2,8 @@ add_library(uavtrack_synthetic STATIC synthetic/synthetic_stream.cpp)
 target_include_directories(uavtrack_synthetic PUBLIC synthetic)
 target_link_libraries(uavtrack_synthetic PUBLIC uavtrack_core)
 uavtrack_warnings(uavtrack_synthetic)
+
+add_library(uavtrack_synthetic_capture STATIC capture/synthetic_capture.cpp)
+target_include_directories(uavtrack_synthetic_capture PUBLIC capture)
+target_link_libraries(uavtrack_synthetic_capture PUBLIC uavtrack_synthetic uavtrack_pcap)
+uavtrack_warnings(uavtrack_synthetic_capture)

@@ -1,4 +1,4 @@
-foreach(unit config_error scan_grid scan_window weighting gather gating kf_cv ekf_ctrv
+foreach(unit config_error scan_assembler trajectory_error scan_grid scan_window weighting gather gating kf_cv ekf_ctrv
              gaussian_filter fusion window_policy)
   uavtrack_add_test(core_${unit} test_${unit}.cpp LIBS uavtrack_core)
 endforeach()

@@ -1,5 +1,6 @@
 #include "synthetic_stream.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,10 +37,24 @@ std::span<const core::Point> SyntheticStream::next_scan() {
   ++index_;
   scan_t_ns_ = begin + period_ns;
   points_.clear();
+  // Times: random within the scan, or (slotted) distinct firing slots taken in random order.
+  if (c_.slotted) {
+    slot_order_.resize(static_cast<std::size_t>(c_.slots));
+    for (int i = 0; i < c_.slots; ++i) slot_order_[static_cast<std::size_t>(i)] = i;
+    std::shuffle(slot_order_.begin(), slot_order_.end(), rng_);
+  }
+  std::size_t next_slot = 0;
+  const auto slot_time = [&](int slot) {
+    return begin + static_cast<core::TimeNs>(slot) * period_ns / c_.slots;
+  };
   const auto stamp = [&] {
+    if (c_.slotted) {
+      return next_slot < slot_order_.size() ? slot_time(slot_order_[next_slot++]) : core::TimeNs{-1};
+    }
     return begin + static_cast<core::TimeNs>(unit(rng_) * static_cast<double>(period_ns));
   };
   const auto push = [&](const Eigen::Vector3d& p, core::TimeNs t) {
+    if (t < 0) return;  // slotted: no slot left in this scan
     points_.push_back(Point{static_cast<float>(p.x()), static_cast<float>(p.y()),
                             static_cast<float>(p.z()), 50, 0x10, t});
   };
@@ -53,6 +68,7 @@ std::span<const core::Point> SyntheticStream::next_scan() {
   const int n_uav = count(rng_);
   for (int i = 0; i < n_uav; ++i) {
     const core::TimeNs t = stamp();
+    if (t < 0) break;
     if (hidden(seconds(t))) continue;
     const double r = 0.5 * c_.uav_size_m * std::sqrt(unit(rng_));
     const double a = 2.0 * 3.141592653589793 * unit(rng_);
@@ -72,6 +88,7 @@ std::span<const core::Point> SyntheticStream::next_scan() {
   // Background: a ground plane 1.5 m below the sensor and a wall 45 m ahead.
   for (int i = 0; i < c_.background_points; ++i) {
     const core::TimeNs t = stamp();
+    if (t < 0) break;
     if (unit(rng_) < c_.invalid_fraction) {
       const float nan = std::numeric_limits<float>::quiet_NaN();
       points_.push_back(unit(rng_) < 0.5 ? Point{nan, 0.0F, 0.0F, 0, 0, t} : Point{0, 0, 0, 0, 0, t});
@@ -82,6 +99,12 @@ std::span<const core::Point> SyntheticStream::next_scan() {
     } else {
       push({45.0 + noise(rng_), -30.0 + 60.0 * unit(rng_), -1.5 + 12.0 * unit(rng_)}, t);
     }
+  }
+  if (c_.slotted) {
+    for (; next_slot < slot_order_.size(); ++next_slot)  // nothing returned in these slots
+      points_.push_back(Point{0.0F, 0.0F, 0.0F, 0, 0, slot_time(slot_order_[next_slot])});
+    std::sort(points_.begin(), points_.end(),
+              [](const Point& a, const Point& b) { return a.t_ns < b.t_ns; });
   }
   return points_;
 }

@@ -33,6 +33,11 @@ struct StreamConfig {
   int clutter_points = 20;                           // per blob per scan
   std::vector<std::pair<double, double>> hidden;     // [from, to) seconds with no UAV points
   double invalid_fraction = 0.0;  // share of background replaced by NaN or (0,0,0) points
+  // Slotted: every scan holds exactly `slots` points in time order, one per firing slot of
+  // period / slots (the Horizon: 2,400 per 10 ms, 4.167 us apart), unused slots as (0,0,0), so
+  // that packets encoded from it carry the points' true times.
+  bool slotted = false;
+  int slots = 2400;
   std::uint64_t seed = 1;
   core::TimeNs t0_ns = 1'000'000'000;  // sensor time of the stream's t = 0
 };
@@ -56,6 +61,7 @@ class SyntheticStream {
   Trajectory trajectory_;
   std::mt19937_64 rng_;
   std::vector<core::Point> points_;
+  std::vector<int> slot_order_;
   std::int64_t index_ = 0;
   core::TimeNs scan_t_ns_ = 0;
   int uav_points_ = 0;

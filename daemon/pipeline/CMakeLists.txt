@@ -1,0 +1,12 @@
+# The live and replay path: decode, ring, scan assembly, tracker thread, state sinks.
+find_package(Threads REQUIRED)
+add_library(uavtrack_pipeline STATIC
+  datagram_decoder.cpp
+  status_timeline.cpp
+  tracking_pipeline.cpp
+  trajectory_files.cpp
+  tum_reader.cpp
+)
+target_include_directories(uavtrack_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavtrack_pipeline PUBLIC uavtrack_core uavtrack_driver_codec Threads::Threads)
+uavtrack_warnings(uavtrack_pipeline)

@@ -1,0 +1,172 @@
+#include "tracking_pipeline.hpp"
+
+#include <chrono>
+
+namespace uavtrack::pipeline {
+
+std::int64_t monotonic_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+namespace {
+class SpinGuard {
+ public:
+  explicit SpinGuard(std::atomic_flag& f) : f_(f) {
+    while (f_.test_and_set(std::memory_order_acquire)) {
+    }
+  }
+  ~SpinGuard() { f_.clear(std::memory_order_release); }
+
+ private:
+  std::atomic_flag& f_;
+};
+}  // namespace
+
+TrackingPipeline::TrackingPipeline(const PipelineConfig& config, std::vector<StateSink*> sinks)
+    : c_(config),
+      sinks_(std::move(sinks)),
+      tracker_(config.tracker),
+      assembler_(config.scan),
+      ring_(config.ring_blocks),
+      commands_(64) {}
+
+TrackingPipeline::~TrackingPipeline() { stop(); }
+
+void TrackingPipeline::start() {
+  if (!thread_.joinable()) thread_ = std::thread([this] { tracker_loop(); });
+}
+
+void TrackingPipeline::push_datagram(std::span<const std::uint8_t> payload,
+                                     std::int64_t arrival_ns) {
+  const bool ok = decoder_.decode(payload, staging_);
+  {
+    SpinGuard g(snapshot_lock_);
+    decoder_shared_ = decoder_.counters();
+  }
+  if (!ok) return;
+  staging_.arrival_ns = arrival_ns;
+  while (!ring_.push(staging_)) {
+    if (!c_.wait_when_full || stopping_.load()) {
+      ring_drops_.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+  const auto waiting = static_cast<std::uint64_t>(ring_.read_available());
+  if (waiting > ring_high_water_.load(std::memory_order_relaxed))
+    ring_high_water_.store(waiting, std::memory_order_relaxed);
+  wake();
+}
+
+void TrackingPipeline::command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  commands_.push(Command{Command::Kind::start, p, v});
+  wake();
+}
+
+void TrackingPipeline::command_reset() {
+  commands_.push(Command{Command::Kind::reset, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  wake();
+}
+
+void TrackingPipeline::run_commands() {
+  Command cmd;
+  while (commands_.pop(cmd)) {
+    if (cmd.kind == Command::Kind::start) {
+      tracker_.start(cmd.p, cmd.v);
+    } else {
+      tracker_.reset();
+    }
+  }
+}
+
+void TrackingPipeline::emit(const core::ScanView& scan) {
+  PublishedState s;
+  s.state = tracker_.step(scan);
+  if (s.state.scan_rejected) return;
+  s.sequence = ++sequence_;
+  s.latency_ns = current_arrival_ns_ > 0 ? monotonic_ns() - current_arrival_ns_ : -1;
+  for (StateSink* sink : sinks_) sink->on_state(s);
+  SpinGuard g(snapshot_lock_);
+  shared_.states = sequence_;
+  shared_.status = s.state.status;
+  shared_.scans = assembler_.counters();
+  shared_.tracker = tracker_.counters();
+}
+
+void TrackingPipeline::process(const PointBlock& b) {
+  current_arrival_ns_ = b.arrival_ns;
+  assembler_.add(std::span<const core::Point>(b.points.data(), b.count),
+                 [this](const core::ScanView& s) { emit(s); });
+}
+
+void TrackingPipeline::wake() {
+  // Only a sleeping tracker thread needs the futex wake; a busy one sees the ring (Dekker pattern:
+  // the fences order our push before the load of `sleeping_`, and its store before its ring check).
+  std::atomic_thread_fence(std::memory_order_seq_cst);
+  if (!sleeping_.load(std::memory_order_relaxed)) return;
+  signal_.fetch_add(1, std::memory_order_release);
+  signal_.notify_one();
+}
+
+void TrackingPipeline::wake_always() {
+  signal_.fetch_add(1, std::memory_order_release);
+  signal_.notify_one();
+}
+
+void TrackingPipeline::tracker_loop() {
+  PointBlock block;
+  for (;;) {
+    const std::uint32_t seen = signal_.load(std::memory_order_acquire);
+    if (stopping_.load()) return;
+    run_commands();
+    bool worked = false;
+    while (ring_.pop(block)) {
+      run_commands();
+      process(block);
+      worked = true;
+    }
+    if (finishing_.load() && ring_.read_available() == 0) {
+      run_commands();
+      assembler_.flush([this](const core::ScanView& s) { emit(s); });
+      SpinGuard g(snapshot_lock_);
+      shared_.scans = assembler_.counters();
+      return;
+    }
+    // Sleep until the next push, command or stop; a push after `seen` was read wakes at once.
+    if (!worked) {
+      sleeping_.store(true, std::memory_order_relaxed);
+      std::atomic_thread_fence(std::memory_order_seq_cst);
+      if (ring_.read_available() == 0 && commands_.read_available() == 0 && !finishing_.load() &&
+          !stopping_.load())
+        signal_.wait(seen, std::memory_order_acquire);
+      sleeping_.store(false, std::memory_order_relaxed);
+    }
+  }
+}
+
+void TrackingPipeline::finish() {
+  if (!thread_.joinable()) return;
+  finishing_.store(true);
+  wake_always();
+  thread_.join();
+}
+
+void TrackingPipeline::stop() {
+  if (!thread_.joinable()) return;
+  stopping_.store(true);
+  wake_always();
+  thread_.join();
+}
+
+PipelineCounters TrackingPipeline::counters() const {
+  SpinGuard g(snapshot_lock_);
+  PipelineCounters c = shared_;
+  c.decoder = decoder_shared_;
+  c.ring_drops = ring_drops_.load();
+  c.ring_high_water = ring_high_water_.load();
+  return c;
+}
+
+}  // namespace uavtrack::pipeline

@@ -1,0 +1,4 @@
+add_library(uavtrack_replay STATIC replay.cpp)
+target_include_directories(uavtrack_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavtrack_replay PUBLIC uavtrack_pipeline uavtrack_pcap)
+uavtrack_warnings(uavtrack_replay)

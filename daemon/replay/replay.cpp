@@ -1,0 +1,216 @@
+#include "replay.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include "../pipeline/status_timeline.hpp"
+#include "../pipeline/trajectory_files.hpp"
+#include "../pipeline/tum_reader.hpp"
+
+namespace uavtrack::replay {
+
+std::optional<double> parse_speed(const std::string& text) {
+  if (text == "max") return 0.0;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && v > 0.0 && v <= 1e6) return v;
+  } catch (...) {
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector3d> parse_xyz(const std::string& text) {
+  Eigen::Vector3d v;
+  char c1 = 0, c2 = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c %lf %c", &v.x(), &c1, &v.y(), &c2, &v.z(), &extra) ==
+          5 &&
+      c1 == ',' && c2 == ',' && v.allFinite())
+    return v;
+  return std::nullopt;
+}
+
+namespace {
+
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO) == 1) {}
+  void update(double fraction, double elapsed_s) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(tty_ ? 200 : 2000)) return;
+    last_ = now;
+    const double eta = fraction > 0.01 ? elapsed_s * (1.0 - fraction) / fraction : 0.0;
+    if (tty_) {
+      const int width = 30, full = static_cast<int>(fraction * width);
+      std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  ETA %4.0f s ", full,
+                   "##############################", width - full, "", 100.0 * fraction, eta);
+    } else {
+      std::fprintf(stderr, "replay: %.0f%% read, ETA %.0f s\n", 100.0 * fraction, eta);
+    }
+    drew_ = true;
+  }
+  ~Progress() {
+    if (drew_ && tty_) std::fprintf(stderr, "\r%60s\r", "");
+  }
+
+ private:
+  bool enabled_, tty_, drew_ = false;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+namespace {
+ReplayResult failure(int code, const std::string& error) {
+  ReplayResult r;
+  r.exit_code = code;
+  r.error = error;
+  return r;
+}
+}  // namespace
+
+ReplayResult run_replay(const ReplayRequest& q) {
+  ReplayResult r;
+  std::optional<pipeline::OutputFile> tum_file, csv_file;
+  std::optional<pipeline::TumWriter> tum;
+  std::optional<pipeline::CsvWriter> csv;
+  pipeline::StatusTimeline timeline(!q.truth.empty());
+  std::vector<pipeline::StateSink*> sinks{&timeline};
+  if (!q.out_tum.empty()) {
+    tum_file.emplace(q.out_tum);
+    if (!tum_file->ok()) return failure(2, tum_file->error());
+    tum.emplace(tum_file->get());
+    sinks.push_back(&*tum);
+  }
+  if (!q.out_csv.empty()) {
+    csv_file.emplace(q.out_csv);
+    if (!csv_file->ok()) return failure(2, csv_file->error());
+    csv.emplace(csv_file->get());
+    sinks.push_back(&*csv);
+  }
+  pipeline::TumTrajectory truth;
+  if (!q.truth.empty()) {
+    truth = pipeline::read_tum(q.truth);
+    if (!truth.error.empty()) return failure(2, truth.error);
+  }
+
+  pipeline::PipelineConfig pc = q.pipeline;
+  pc.wait_when_full = true;  // the same states at any speed
+  const auto wall_start = std::chrono::steady_clock::now();
+  Progress progress(q.progress);
+  do {
+    driver::CaptureSource source(q.capture, q.filter);
+    if (!source.ok()) return failure(2, source.error());
+    pipeline::TrackingPipeline pipe(pc, sinks);
+    if (q.init) pipe.command_start(*q.init, q.init_velocity.value_or(Eigen::Vector3d::Zero()));
+    pipe.start();
+    driver::CapturedDatagram d;
+    std::int64_t first_ns = -1, last_ns = 0;
+    const auto pass_start = std::chrono::steady_clock::now();
+    while (source.next(d)) {
+      if (first_ns < 0) first_ns = d.capture_ns;
+      last_ns = d.capture_ns;
+      if (q.speed > 0.0) {
+        const auto due = pass_start + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                          static_cast<double>(d.capture_ns - first_ns) / q.speed));
+        std::this_thread::sleep_until(due);
+      }
+      pipe.push_datagram(d.udp.payload, 0);
+      progress.update(source.progress(),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    }
+    pipe.finish();
+    r.capture = source.counters();
+    r.pipeline = pipe.counters();
+    r.capture_seconds += first_ns < 0 ? 0.0 : core::to_seconds(last_ns - first_ns);
+    if (!source.error().empty()) {
+      // Everything before the damage has been processed; say where it stopped.
+      r.exit_code = 3;
+      r.error = source.error();
+      break;
+    }
+  } while (q.loop);
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.states = timeline.scans();
+  r.tum_lines = tum ? tum->lines() : 0;
+  r.timeline = timeline.describe();
+  if (!q.truth.empty()) r.error_vs_truth = core::evaluate(timeline.estimates(), truth.poses, r.rule);
+  return r;
+}
+
+std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
+  std::ostringstream o;
+  const auto& c = r.capture;
+  const auto& p = r.pipeline;
+  o << "capture   " << q.capture << "\n";
+  o << "records   " << c.records << " read, " << c.datagrams << " to data port " << q.filter.data_port;
+  std::uint64_t skipped = c.other_port + c.other_source;
+  for (auto n : c.skipped_frames) skipped += n;
+  o << ", " << skipped << " skipped";
+  if (skipped > 0) {
+    o << " (";
+    bool first = true;
+    const auto part = [&](const char* what, std::uint64_t n) {
+      if (n == 0) return;
+      o << (first ? "" : ", ") << what << " " << n;
+      first = false;
+    };
+    part("other port", c.other_port);
+    part("other source", c.other_source);
+    for (int i = 0; i < driver::kFrameSkipCount; ++i)
+      part(std::string(driver::to_string(static_cast<driver::FrameSkip>(i))).c_str(), c.skipped_frames[static_cast<std::size_t>(i)]);
+    o << ")";
+  }
+  o << "\n";
+  o << "packets   " << p.decoder.packets << " point packets (" << p.decoder.points << " points), "
+    << p.decoder.imu_packets << " IMU, " << p.decoder.rejected << " rejected";
+  if (p.decoder.rejected > 0) {
+    o << " (";
+    bool first = true;
+    for (std::size_t i = 0; i < pipeline::kDecodeErrorCount; ++i) {
+      if (p.decoder.rejected_by_reason[i] == 0) continue;
+      o << (first ? "" : ", ") << driver::to_string(static_cast<driver::DecodeError>(i)) << " "
+        << p.decoder.rejected_by_reason[i];
+      first = false;
+    }
+    o << ")";
+  }
+  o << "\n";
+  o << "gaps      " << p.decoder.gaps << " in sensor time (about " << p.decoder.lost_packets_estimate
+    << " packets lost)\n";
+  o << "points    " << p.tracker.points.accepted << " used, " << p.tracker.points.no_return
+    << " no-return, " << p.tracker.points.non_finite << " non-finite, " << p.scans.late_points
+    << " late\n";
+  o << "scans     " << p.scans.scans << " (" << p.scans.empty_scans << " empty), " << r.states
+    << " states";
+  if (!q.out_tum.empty()) o << ", " << r.tum_lines << " lines to " << q.out_tum;
+  o << "\n";
+  o << "status    " << r.timeline << "\n";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "speed     %.1f s of capture in %.2f s (%.0fx real time)\n",
+                r.capture_seconds, r.wall_seconds,
+                r.wall_seconds > 0 ? r.capture_seconds / r.wall_seconds : 0.0);
+  o << buf;
+  if (r.error_vs_truth) {
+    const auto& e = *r.error_vs_truth;
+    if (e.not_available()) {
+      std::snprintf(buf, sizeof buf, "error     RMSE N/A (%s; RMSE %.3f m, max %.3f m, completeness %.0f%%)\n",
+                    e.diverged ? "diverged" : "incomplete", e.rmse_m, e.max_error_m,
+                    100.0 * e.completeness);
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "error     RMSE %.3f m against %s (max %.3f m, completeness %.0f%%)\n",
+                    e.rmse_m, q.truth.c_str(), e.max_error_m, 100.0 * e.completeness);
+    }
+    o << buf << "          " << core::describe(r.rule) << "\n";
+  }
+  if (!r.error.empty()) o << "stopped   " << r.error << "\n";
+  return o.str();
+}
+
+}  // namespace uavtrack::replay

@@ -1,0 +1,52 @@
+#pragma once
+// `uavtrack replay`: a capture through the same decoder, ring, scan assembly and tracker thread as
+// the live daemon.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "uavtrack/core/trajectory_error.hpp"
+#include "uavtrack/driver/capture_source.hpp"
+#include "../pipeline/tracking_pipeline.hpp"
+
+namespace uavtrack::replay {
+
+struct ReplayRequest {
+  std::string capture;
+  double speed = 0.0;  // 0: as fast as possible; 1: real time from capture timestamps
+  bool loop = false;
+  driver::CaptureFilter filter;
+  std::optional<Eigen::Vector3d> init;  // start of the track (sensor frame, m)
+  std::optional<Eigen::Vector3d> init_velocity;
+  std::string out_tum;   // states as TUM, or empty
+  std::string out_csv;   // extended CSV, or empty
+  std::string truth;     // ground truth TUM to compare with, or empty
+  pipeline::PipelineConfig pipeline;
+  bool progress = true;  // progress on stderr (a bar on a terminal, lines otherwise)
+};
+
+struct ReplayResult {
+  int exit_code = 0;
+  std::string error;  // capture damage or an output problem: the file and where
+  driver::CaptureCounters capture;
+  pipeline::PipelineCounters pipeline;
+  double capture_seconds = 0.0;
+  double wall_seconds = 0.0;
+  std::uint64_t states = 0;
+  std::uint64_t tum_lines = 0;
+  std::string timeline;
+  std::optional<core::TrackError> error_vs_truth;
+  core::ErrorRule rule;
+};
+
+// Runs one replay (all passes when looping) and returns what a summary needs.
+ReplayResult run_replay(const ReplayRequest& request);
+// The end-of-replay summary as printed by the command.
+std::string format_summary(const ReplayRequest& request, const ReplayResult& r);
+// "max", or a positive factor of real time.
+std::optional<double> parse_speed(const std::string& text);
+std::optional<Eigen::Vector3d> parse_xyz(const std::string& text);
+
+}  // namespace uavtrack::replay

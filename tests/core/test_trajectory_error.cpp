@@ -1,0 +1,59 @@
+#include "uavtrack/core/trajectory_error.hpp"
+
+#include <catch2/catch.hpp>
+#include <vector>
+
+using namespace uavtrack::core;
+
+namespace {
+constexpr TimeNs kMs = 1'000'000;
+std::vector<TimedPosition> line(int n, TimeNs step, double offset_m) {
+  std::vector<TimedPosition> v;
+  for (int i = 0; i < n; ++i) v.push_back({i * step, {0.01 * i + offset_m, 0.0, 0.0}});
+  return v;
+}
+}  // namespace
+
+TEST_CASE("truth is interpolated linearly and not extrapolated") {
+  const std::vector<TimedPosition> truth = {{0, {0, 0, 0}}, {10 * kMs, {1, 2, 0}}};
+  CHECK(interpolate(truth, 5 * kMs)->isApprox(Eigen::Vector3d(0.5, 1.0, 0.0)));
+  CHECK(interpolate(truth, 0)->isApprox(Eigen::Vector3d::Zero()));
+  CHECK(interpolate(truth, 10 * kMs)->isApprox(Eigen::Vector3d(1, 2, 0)));
+  CHECK_FALSE(interpolate(truth, -1));
+  CHECK_FALSE(interpolate(truth, 10 * kMs + 1));
+  CHECK_FALSE(interpolate({}, 0));
+}
+
+TEST_CASE("RMSE of a constant offset is the offset; estimates between truth samples interpolate") {
+  const auto truth = line(101, 10 * kMs, 0.0);  // 1 s at 100 Hz
+  std::vector<TimedPosition> est;
+  for (int i = 0; i < 100; ++i) {
+    // Half-way between truth samples, 3 cm off in y: truth x there is 0.01 i + 0.005.
+    est.push_back({i * 10 * kMs + 5 * kMs, {0.01 * i + 0.005, 0.03, 0.0}});
+  }
+  const TrackError e = evaluate(est, truth);
+  CHECK(e.rmse_m == Approx(0.03));
+  CHECK(e.max_error_m == Approx(0.03));
+  CHECK(e.matched == 100);
+  CHECK(e.completeness == Approx(1.0));
+  CHECK_FALSE(e.not_available());
+}
+
+TEST_CASE("the N/A rule: diverged above 1 m, incomplete below 90 percent") {
+  const auto truth = line(101, 10 * kMs, 0.0);
+  auto est = line(101, 10 * kMs, 0.0);
+  est[50].p.x() += 1.5;  // one wild state
+  TrackError e = evaluate(est, truth);
+  CHECK(e.diverged);
+  CHECK(e.not_available());
+  // RMSE with one 1.5 m error among 101: sqrt(1.5^2 / 101) = 0.1493
+  CHECK(e.rmse_m == Approx(0.14926).epsilon(1e-3));
+
+  const auto few = line(80, 10 * kMs, 0.0);  // states for 0.79 s of 1 s
+  e = evaluate(few, truth);
+  CHECK(e.completeness == Approx(0.80));
+  CHECK(e.incomplete);
+  const auto enough = line(95, 10 * kMs, 0.0);
+  CHECK_FALSE(evaluate(enough, truth).incomplete);
+  CHECK(describe(ErrorRule{}).find("1.00 m") != std::string::npos);
+}

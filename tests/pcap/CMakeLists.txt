@@ -1,0 +1,3 @@
+uavtrack_add_test(pcap_udp_frame test_udp_frame.cpp LIBS uavtrack_pcap)
+uavtrack_add_test(pcap_reader_writer test_pcap_reader_writer.cpp LIBS uavtrack_pcap)
+uavtrack_add_test(pcap_capture_source test_capture_source.cpp LIBS uavtrack_pcap)

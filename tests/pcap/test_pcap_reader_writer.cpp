@@ -1,0 +1,111 @@
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <vector>
+
+#include "temp_dir.hpp"
+#include "uavtrack/driver/pcap_reader.hpp"
+#include "uavtrack/driver/pcap_writer.hpp"
+
+using namespace uavtrack::driver;
+
+namespace {
+std::vector<char> read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+void write_all(const std::string& path, const std::vector<char>& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Writes n datagrams of 100 bytes, 400 us apart.
+void write_capture(const std::string& path, int n) {
+  PcapWriter w(path);
+  REQUIRE(w.ok());
+  std::vector<std::uint8_t> payload(100);
+  for (int i = 0; i < n; ++i) {
+    payload[0] = static_cast<std::uint8_t>(i);
+    REQUIRE(w.write(1'700'000'000'000'000'123LL + i * 400'000LL,
+                    {0x7F000002, 0x7F000001, 60001, 56001, payload}));
+  }
+  CHECK(w.records() == static_cast<std::uint64_t>(n));
+}
+}  // namespace
+
+TEST_CASE("records written with the dump API read back with nanosecond times") {
+  TempDir dir("pcap-rw");
+  const std::string path = dir.file("a.pcap");
+  write_capture(path, 5);
+  PcapReader r(path);
+  REQUIRE(r.ok());
+  CHECK(r.link_type() == 1);
+  PcapRecord rec;
+  for (int i = 0; i < 5; ++i) {
+    REQUIRE(r.next(rec) == PcapReader::Next::record);
+    CHECK(rec.index == static_cast<std::uint64_t>(i + 1));
+    CHECK(rec.t_ns == 1'700'000'000'000'000'123LL + i * 400'000LL);
+    CHECK(rec.bytes.size() == 142);  // 14 + 20 + 8 + 100
+    CHECK(rec.bytes[42] == i);
+  }
+  CHECK(r.next(rec) == PcapReader::Next::end);
+  CHECK(r.records() == 5);
+}
+
+TEST_CASE("bad captures: a clear error naming the file and where, records before it kept") {
+  TempDir dir("pcap-bad");
+  SECTION("missing file") {
+    PcapReader r(dir.file("missing.pcap"));
+    CHECK_FALSE(r.ok());
+    CHECK_THAT(r.error(), Catch::Contains("missing.pcap"));
+  }
+  SECTION("empty file") {
+    write_all(dir.file("empty.pcap"), {});
+    PcapReader r(dir.file("empty.pcap"));
+    CHECK_FALSE(r.ok());
+    CHECK_THAT(r.error(), Catch::Contains("empty.pcap") && Catch::Contains("empty"));
+  }
+  SECTION("not a capture") {
+    const std::string text = "t x y z qx qy qz qw\n1 2 3 4 5 6 7 8\n";
+    write_all(dir.file("text.pcap"), {text.begin(), text.end()});
+    PcapReader r(dir.file("text.pcap"));
+    CHECK_FALSE(r.ok());
+    CHECK_THAT(r.error(), Catch::Contains("text.pcap") && Catch::Contains("not a readable"));
+  }
+  SECTION("truncated in the middle of a record") {
+    const std::string path = dir.file("cut.pcap");
+    write_capture(path, 4);
+    auto bytes = read_all(path);
+    bytes.resize(24 + 3 * (16 + 142) + 50);  // three whole records and part of the fourth
+    write_all(path, bytes);
+    PcapReader r(path);
+    REQUIRE(r.ok());
+    PcapRecord rec;
+    for (int i = 0; i < 3; ++i) CHECK(r.next(rec) == PcapReader::Next::record);
+    CHECK(r.next(rec) == PcapReader::Next::error);
+    CHECK_THAT(r.error(), Catch::Contains("cut.pcap") && Catch::Contains("record 4") &&
+                              Catch::Contains("offset 498"));
+  }
+  SECTION("corrupt record header") {
+    const std::string path = dir.file("corrupt.pcap");
+    write_capture(path, 3);
+    auto bytes = read_all(path);
+    const std::size_t second = 24 + 16 + 142;  // record 2's header: caplen at +8
+    bytes[second + 8] = '\xff';
+    bytes[second + 9] = '\xff';
+    bytes[second + 10] = '\xff';
+    bytes[second + 11] = '\x7f';
+    write_all(path, bytes);
+    PcapReader r(path);
+    REQUIRE(r.ok());
+    PcapRecord rec;
+    CHECK(r.next(rec) == PcapReader::Next::record);
+    CHECK(r.next(rec) == PcapReader::Next::error);
+    CHECK_THAT(r.error(), Catch::Contains("record 2"));
+  }
+}
+
+TEST_CASE("the writer reports a path it cannot create") {
+  PcapWriter w("/nonexistent-folder/x.pcap");
+  CHECK_FALSE(w.ok());
+  CHECK_THAT(w.error(), Catch::Contains("x.pcap"));
+}
