@@ -3,6 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "driver_commands.hpp"
+#include "replay_command.hpp"
+#include "sim_command.hpp"
 #include "tracker_bench.hpp"
 
 int main(int argc, char** argv) {
@@ -21,8 +24,18 @@ int main(int argc, char** argv) {
   tracker->add_option("--seed", opts.seed, "Seed of the synthetic stream");
   tracker->add_flag("--json", json, "One JSON object on stdout");
 
+  uavtrack::replay::add_replay_command(app);
+  uavtrack::capture::add_sim_command(app);
+
+  uavtrack::daemon::DiscoverArgs discover_args;
+  CLI::App* discover = uavtrack::daemon::add_discover_command(app, discover_args);
+  uavtrack::daemon::EmulateArgs emulate_args;
+  CLI::App* emulate = uavtrack::daemon::add_emulate_command(app, emulate_args);
+
   CLI11_PARSE(app, argc, argv);
 
+  if (*discover) return uavtrack::daemon::run_discover(discover_args);
+  if (*emulate) return uavtrack::daemon::run_emulate(emulate_args);
   if (*tracker) {
     const auto r = uavtrack::bench::run_tracker_bench(opts);
     if (json) {

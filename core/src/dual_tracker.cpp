@@ -40,6 +40,7 @@ ConfigErrors validate(const DualTrackerConfig& c) {
   check_range(e, "lost_after_s", c.lost_after_s, 0.0, 3600.0);
   check_range(e, "cell_size_m", c.cell_size_m, 0.05, 10.0);
   check_range(e, "bootstrap_scans", c.bootstrap_scans, 0, 10000);
+  check_range(e, "index_radius_m", c.index_radius_m, 0.0, 10000.0);
   append(validate(c.weighting));
   append(validate(c.noise));
   append(validate(c.process));
@@ -336,7 +337,12 @@ class DualTracker::Impl {
     }
     have_scan_ = true;
     last_scan_t_ = scan.t_ns;
-    window_.push(scan);
+    if (c_.index_radius_m > 0.0 && current_->active()) {
+      const IndexRegion region{current_->estimate().position, c_.index_radius_m};
+      window_.push(scan, &region);
+    } else {
+      window_.push(scan);
+    }
     ++counters_.scans;
     out.scan_index = counters_.scans;
     if (current_ == cv_.get() && ctrv_ && cv_->active() &&

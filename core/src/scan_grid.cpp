@@ -7,6 +7,8 @@ namespace uavtrack::core {
 namespace {
 constexpr std::int64_t kAxisBias = std::int64_t{1} << 20;  // 21 bits per axis, signed indices
 constexpr std::uint64_t kAxisMask = (std::uint64_t{1} << 21) - 1;
+// Points a grid makes room for at least, so that scans of varying size settle without reallocating.
+constexpr std::size_t kMinCapacity = 1024;
 
 std::uint64_t mix(std::uint64_t k) {  // a 64-bit finaliser: spreads neighbouring cells apart
   k ^= k >> 33;
@@ -26,7 +28,7 @@ std::uint64_t ScanGrid::pack(std::int64_t ix, std::int64_t iy, std::int64_t iz) 
 }
 
 const ScanGrid::Cell* ScanGrid::find(std::uint64_t key) const {
-  const std::size_t mask = table_.size() - 1;
+  const std::size_t mask = mask_;
   for (std::size_t s = mix(key) & mask;; s = (s + 1) & mask) {
     const Cell& c = table_[s];
     if (c.generation != generation_) return nullptr;
@@ -35,7 +37,7 @@ const ScanGrid::Cell* ScanGrid::find(std::uint64_t key) const {
 }
 
 ScanGrid::Cell& ScanGrid::find_or_insert(std::uint64_t key) {
-  const std::size_t mask = table_.size() - 1;
+  const std::size_t mask = mask_;
   for (std::size_t s = mix(key) & mask;; s = (s + 1) & mask) {
     Cell& c = table_[s];
     if (c.generation != generation_) {
@@ -48,20 +50,21 @@ ScanGrid::Cell& ScanGrid::find_or_insert(std::uint64_t key) {
 }
 
 void ScanGrid::build(std::span<const Point> points) {
-  // Load factor at most 1/2, so probing always ends on a free slot.
+  // Load factor at most 1/2. The table's memory is kept for the largest scan seen (at least
+  // kMinCapacity); cells of earlier builds carry older generations and read as empty.
   const std::size_t want = std::bit_ceil(std::max<std::size_t>(16, 2 * points.size()));
-  // Resized to 4x the scan when too small, so a slightly larger scan does not resize it again.
   if (table_.size() < want) {
-    table_.assign(2 * want, Cell{});
+    table_.assign(std::bit_ceil(2 * std::max(kMinCapacity, points.size())), Cell{});
     generation_ = 0;
   }
+  mask_ = want - 1;
   if (++generation_ == 0) {  // wrapped: clear once every 2^32 builds
     table_.assign(table_.size(), Cell{});
     generation_ = 1;
   }
   used_slots_.clear();
   if (points_.capacity() < points.size()) {  // headroom: scans vary in size from one to the next
-    const std::size_t room = points.size() + points.size() / 2;
+    const std::size_t room = 2 * std::max(kMinCapacity, points.size());
     points_.reserve(room);
     slot_of_.reserve(room);
     used_slots_.reserve(room);

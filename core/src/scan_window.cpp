@@ -1,35 +1,46 @@
 #include "uavtrack/core/scan_window.hpp"
 
-#include <cmath>
-
 namespace uavtrack::core {
-
-bool accept_point(const Point& p, PointCounters& counters) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-    ++counters.non_finite;
-    return false;
-  }
-  if (p.x == 0.0F && p.y == 0.0F && p.z == 0.0F) {
-    ++counters.no_return;
-    return false;
-  }
-  ++counters.accepted;
-  return true;
-}
 
 ScanWindow::ScanWindow(int capacity, double cell_size_m)
     : entries_(static_cast<std::size_t>(capacity < 1 ? 1 : capacity),
                Entry{0, ScanGrid(cell_size_m)}) {}
 
-void ScanWindow::push(const ScanView& scan) {
-  staging_.clear();
-  for (const Point& p : scan.points) {
-    if (accept_point(p, counters_)) staging_.push_back(p);
+void ScanWindow::push(const ScanView& scan, const IndexRegion* region) {
+  const std::size_t total = scan.points.size();
+  if (staging_.size() < total) staging_.resize(total + total / 2);
+  std::size_t kept = 0;
+  if (region == nullptr) {
+    for (const Point& p : scan.points) {
+      if (accept_point(p, counters_)) staging_[kept++] = p;
+    }
+  } else {
+    // Branch-free: points in time order fall in and out of the region at random. Float arithmetic
+    // is exact enough for a region of metres; the distance test is false for NaN and inf.
+    const float cx = static_cast<float>(region->centre.x());
+    const float cy = static_cast<float>(region->centre.y());
+    const float cz = static_cast<float>(region->centre.z());
+    const float r2 = static_cast<float>(region->radius_m * region->radius_m);
+    std::uint64_t non_finite = 0, no_return = 0;
+    for (const Point& p : scan.points) {
+      const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+      const bool zero = p.x == 0.0F && p.y == 0.0F && p.z == 0.0F;
+      const float dx = p.x - cx, dy = p.y - cy, dz = p.z - cz;
+      const bool inside = dx * dx + dy * dy + dz * dz <= r2;
+      staging_[kept] = p;
+      kept += static_cast<std::size_t>(inside && !zero);
+      non_finite += static_cast<std::uint64_t>(!finite);
+      no_return += static_cast<std::uint64_t>(zero);
+    }
+    counters_.non_finite += non_finite;
+    counters_.no_return += no_return;
+    counters_.outside_region += total - kept - non_finite - no_return;
   }
+  counters_.accepted += kept;
   newest_ = (newest_ + 1) % capacity();
   Entry& e = entries_[static_cast<std::size_t>(newest_)];
   e.t_ns = scan.t_ns;
-  e.grid.build(staging_);
+  e.grid.build(std::span<const Point>(staging_.data(), kept));
   if (size_ < capacity()) ++size_;
 }
 

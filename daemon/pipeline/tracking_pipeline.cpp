@@ -52,7 +52,7 @@ void TrackingPipeline::push_datagram(std::span<const std::uint8_t> payload,
       ring_drops_.fetch_add(1, std::memory_order_relaxed);
       return;
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));  // replay: let the tracker drain
   }
   const auto waiting = static_cast<std::uint64_t>(ring_.read_available());
   if (waiting > ring_high_water_.load(std::memory_order_relaxed))
@@ -116,15 +116,16 @@ void TrackingPipeline::wake_always() {
 }
 
 void TrackingPipeline::tracker_loop() {
-  PointBlock block;
   for (;;) {
     const std::uint32_t seen = signal_.load(std::memory_order_acquire);
     if (stopping_.load()) return;
     run_commands();
     bool worked = false;
-    while (ring_.pop(block)) {
+    // Blocks are processed in place in the ring, not copied out.
+    while (ring_.consume_one([this](const PointBlock& b) {
       run_commands();
-      process(block);
+      process(b);
+    })) {
       worked = true;
     }
     if (finishing_.load() && ring_.read_available() == 0) {

@@ -101,6 +101,7 @@ ReplayResult run_replay(const ReplayRequest& q) {
 
   pipeline::PipelineConfig pc = q.pipeline;
   pc.wait_when_full = true;  // the same states at any speed
+  pc.ring_blocks = 512;      // waiting for room, replay needs no burst reserve
   const auto wall_start = std::chrono::steady_clock::now();
   Progress progress(q.progress);
   do {

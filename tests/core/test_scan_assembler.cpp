@@ -56,7 +56,7 @@ TEST_CASE("the cut does not depend on how the points are split into calls") {
   }
 }
 
-TEST_CASE("a silence is filled with empty scans; a long one is a jump") {
+TEST_CASE("a silence is filled with empty scans, a long one is a jump") {
   ScanAssemblerConfig c;
   c.max_gap_scans = 5;
   ScanAssembler a(c);
@@ -75,7 +75,7 @@ TEST_CASE("a silence is filled with empty scans; a long one is a jump") {
   CHECK(a.counters().jumps == 1);
 }
 
-TEST_CASE("late points are dropped and counted; a clock reset starts again") {
+TEST_CASE("late points are dropped and counted, a clock reset starts again") {
   ScanAssembler a;
   Collector out;
   const std::vector<Point> pts = {at(25 * kMs), at(31 * kMs), at(29 * kMs), at(32 * kMs)};

@@ -24,7 +24,7 @@ TEST_CASE("truth is interpolated linearly and not extrapolated") {
   CHECK_FALSE(interpolate({}, 0));
 }
 
-TEST_CASE("RMSE of a constant offset is the offset; estimates between truth samples interpolate") {
+TEST_CASE("RMSE of a constant offset is the offset, estimates between truth samples interpolate") {
   const auto truth = line(101, 10 * kMs, 0.0);  // 1 s at 100 Hz
   std::vector<TimedPosition> est;
   for (int i = 0; i < 100; ++i) {

@@ -53,6 +53,7 @@ class SyntheticStream {
   Eigen::Vector3d truth_at(double t_s) const { return trajectory_(t_s); }
   double seconds(core::TimeNs t) const { return core::to_seconds(t - c_.t0_ns); }
   int uav_points_in_last_scan() const { return uav_points_; }
+  const StreamConfig& config() const { return c_; }
 
  private:
   bool hidden(double t_s) const;

@@ -2,13 +2,17 @@
 
 #include <pcap/pcap.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 #include <filesystem>
 
 namespace uavtrack::driver {
 
 struct PcapReader::Handle {
   pcap_t* pcap;
+  std::vector<char> buffer;  // stdio buffer of the file: large reads instead of 4 KiB ones
 };
 
 PcapReader::PcapReader(const std::string& path) : path_(path) {
@@ -23,14 +27,26 @@ PcapReader::PcapReader(const std::string& path) : path_(path) {
     error_ = path + ": empty file, not a capture";
     return;
   }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    error_ = path + ": " + std::strerror(errno);
+    return;
+  }
+  std::vector<char> buffer(1 << 20);
+  std::setvbuf(f, buffer.data(), _IOFBF, buffer.size());
   char err[PCAP_ERRBUF_SIZE] = {};
-  pcap_t* p = pcap_open_offline_with_tstamp_precision(path.c_str(), PCAP_TSTAMP_PRECISION_NANO, err);
+  pcap_t* p = pcap_fopen_offline_with_tstamp_precision(f, PCAP_TSTAMP_PRECISION_NANO, err);
   if (p == nullptr) {
+    std::fclose(f);
     error_ = path + ": not a readable pcap or pcapng capture (" + err + ")";
     return;
   }
-  handle_ = new Handle{p};
+  handle_ = new Handle{p, std::move(buffer)};
   link_type_ = pcap_datalink(p);
+  // Classic pcap: records follow a 24-byte file header, each with a 16-byte header, so offsets are
+  // counted without asking the file (an lseek per record). pcapng blocks vary: ask at errors only.
+  classic_ = pcap_major_version(p) == 2 && static_cast<std::int64_t>(size) >= 24;
+  offset_ = 24;
 }
 
 PcapReader::~PcapReader() {
@@ -40,6 +56,7 @@ PcapReader::~PcapReader() {
 
 std::int64_t PcapReader::offset() const {
   if (handle_ == nullptr) return 0;
+  if (classic_) return offset_;
   FILE* f = pcap_file(handle_->pcap);
   return f != nullptr ? static_cast<std::int64_t>(std::ftell(f)) : 0;
 }
@@ -48,15 +65,16 @@ PcapReader::Next PcapReader::next(PcapRecord& r) {
   if (handle_ == nullptr) return Next::error;
   pcap_pkthdr* header = nullptr;
   const u_char* data = nullptr;
-  const std::int64_t before = offset();
+  const std::int64_t before = classic_ ? offset_ : -1;
   const int rc = pcap_next_ex(handle_->pcap, &header, &data);
   if (rc == PCAP_ERROR_BREAK) return Next::end;
   if (rc != 1) {
     error_ = path_ + ": record " + std::to_string(records_ + 1) + " at byte offset " +
-             std::to_string(before) + ": " + pcap_geterr(handle_->pcap);
+             std::to_string(before >= 0 ? before : offset()) + ": " + pcap_geterr(handle_->pcap);
     return Next::error;
   }
   ++records_;
+  offset_ += 16 + static_cast<std::int64_t>(header->caplen);
   r.index = records_;
   r.t_ns = static_cast<std::int64_t>(header->ts.tv_sec) * 1'000'000'000 +
            static_cast<std::int64_t>(header->ts.tv_usec);  // ns: opened with nano precision

@@ -46,7 +46,13 @@ Fused<N> fuse_ici(const Eigen::Matrix<double, N, 1>& xa, const Eigen::Matrix<dou
   const Mat Pa_inv = detail::spd_inverse<N>(Pa), Pb_inv = detail::spd_inverse<N>(Pb);
   const auto trace_at = [&](double w) { return ici_covariance<N>(Pa_inv, Pb_inv, Pa, Pb, w).trace(); };
   std::uintmax_t iterations = 60;
-  const double w = boost::math::tools::brent_find_minima(trace_at, 0.0, 1.0, 24, iterations).first;
+  // 16 bits: omega to about 2e-5, well below what changes the fused estimate.
+  const auto [w_inner, trace_inner] =
+      boost::math::tools::brent_find_minima(trace_at, 0.0, 1.0, 16, iterations);
+  // Brent stops just inside the interval; S(0) = Pa and S(1) = Pb, so the ends cost nothing.
+  double w = w_inner;
+  if (Pa.trace() <= trace_inner && Pa.trace() <= Pb.trace()) w = 0.0;
+  if (Pb.trace() <= trace_inner && Pb.trace() < Pa.trace()) w = 1.0;
   const Mat M_inv = detail::spd_inverse<N>(Mat(w * Pa + (1.0 - w) * Pb));
   const Mat S = detail::spd_inverse<N>(Mat(Pa_inv + Pb_inv - M_inv));
   const Mat K = S * (Pa_inv - w * M_inv);

@@ -57,7 +57,7 @@ UpdateOutcome update(Gaussian<Model>& g, const Measurement& m, double gate) {
   Model::normalize(g.x);
   const Mat I_KH = Mat::Identity() - K * H;
   g.P = I_KH * g.P * I_KH.transpose() + K * m.R * K.transpose();
-  g.P = 0.5 * (g.P + g.P.transpose());
+  g.P = (0.5 * (g.P + g.P.transpose())).eval();  // eval: P is both source and target
   return {true, nis};
 }
 

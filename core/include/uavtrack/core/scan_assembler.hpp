@@ -71,23 +71,32 @@ void ScanAssembler::close_until(TimeNs t, Emit&& emit) {
 
 template <typename Emit>
 void ScanAssembler::add(std::span<const Point> points, Emit&& emit) {
-  for (const Point& p : points) {
+  std::size_t i = 0;
+  while (i < points.size()) {
+    const Point& p = points[i];
     if (!has_open_) {
       has_open_ = true;
       open_start_ = period_start(p.t_ns);
     }
-    if (p.t_ns >= open_start_ + c_.period_ns) {
-      close_until(p.t_ns, emit);
-    } else if (p.t_ns < open_start_) {
-      if (open_start_ - p.t_ns > c_.max_gap_scans * c_.period_ns) {
-        // The sensor clock was reset (device reboot, new time source): start again from here.
-        close_until(p.t_ns, emit);
-      } else {
-        ++counters_.late_points;
-        continue;
-      }
+    const TimeNs end = open_start_ + c_.period_ns;
+    if (p.t_ns >= open_start_ && p.t_ns < end) {
+      // The common case: a run of points inside the open scan, appended at once.
+      std::size_t j = i + 1;
+      while (j < points.size() && points[j].t_ns >= open_start_ && points[j].t_ns < end) ++j;
+      open_.insert(open_.end(), points.begin() + static_cast<std::ptrdiff_t>(i),
+                   points.begin() + static_cast<std::ptrdiff_t>(j));
+      i = j;
+      continue;
     }
-    open_.push_back(p);
+    if (p.t_ns >= end) {
+      close_until(p.t_ns, emit);
+    } else if (open_start_ - p.t_ns > c_.max_gap_scans * c_.period_ns) {
+      // The sensor clock was reset (device reboot, new time source): start again from here.
+      close_until(p.t_ns, emit);
+    } else {
+      ++counters_.late_points;
+      ++i;
+    }
   }
 }
 

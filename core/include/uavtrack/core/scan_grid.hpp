@@ -44,7 +44,8 @@ class ScanGrid {
   double cell_;
   double inv_cell_;
   std::uint32_t generation_ = 0;
-  std::vector<Cell> table_;            // open addressing, power-of-two size
+  std::vector<Cell> table_;  // open addressing; only the first mask_ + 1 cells are in use
+  std::size_t mask_ = 0;     // sized to the scan, so a small scan touches little memory
   std::vector<std::uint32_t> slot_of_;  // per input point: its cell's slot in table_
   std::vector<std::uint32_t> used_slots_;
   std::vector<Point> points_;  // sorted by cell
@@ -62,6 +63,16 @@ void ScanGrid::for_each_within(const Eigen::Vector3d& center, double radius_m,
   const std::int64_t x0 = index_of(center.x() - radius_m), x1 = index_of(center.x() + radius_m);
   const std::int64_t y0 = index_of(center.y() - radius_m), y1 = index_of(center.y() + radius_m);
   const std::int64_t z0 = index_of(center.z() - radius_m), z1 = index_of(center.z() + radius_m);
+  // A sphere spanning more cells than the scan has points: visit the points instead.
+  const double cells = static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) *
+                       static_cast<double>(z1 - z0 + 1);
+  if (cells > static_cast<double>(points_.size())) {
+    for (const Point& p : points_) {
+      const double dx = p.x - center.x(), dy = p.y - center.y(), dz = p.z - center.z();
+      if (dx * dx + dy * dy + dz * dz <= r2) visit(p);
+    }
+    return;
+  }
   for (std::int64_t ix = x0; ix <= x1; ++ix) {
     for (std::int64_t iy = y0; iy <= y1; ++iy) {
       for (std::int64_t iz = z0; iz <= z1; ++iz) {

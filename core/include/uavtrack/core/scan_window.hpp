@@ -2,6 +2,8 @@
 // The sliding window of the most recent scans, each kept once and indexed once. AST and ADT read
 // their own lengths from the same window.
 
+#include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -11,13 +13,31 @@
 namespace uavtrack::core {
 
 struct PointCounters {
-  std::uint64_t accepted = 0;
+  std::uint64_t accepted = 0;   // indexed
   std::uint64_t non_finite = 0;  // NaN or inf coordinates
   std::uint64_t no_return = 0;   // (0,0,0): the sensor saw nothing
+  std::uint64_t outside_region = 0;  // valid, but too far from the track to be searched
 };
 
-// True for a point the tracker can use; counts the reason when it cannot.
-bool accept_point(const Point& p, PointCounters& counters);
+// Where points are worth indexing: a sphere around the track, wide enough for the track's motion
+// over the window and its search radius. A scan's index then costs its points near the UAV only.
+struct IndexRegion {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+};
+
+// True for a point the tracker can use; counts the reason when it cannot (rejections only).
+inline bool accept_point(const Point& p, PointCounters& counters) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+    ++counters.non_finite;
+    return false;
+  }
+  if (p.x == 0.0F && p.y == 0.0F && p.z == 0.0F) {
+    ++counters.no_return;
+    return false;
+  }
+  return true;
+}
 
 class ScanWindow {
  public:
@@ -29,7 +49,8 @@ class ScanWindow {
   explicit ScanWindow(int capacity = 50, double cell_size_m = 0.5);
 
   // Adds a scan as the newest, dropping the oldest when full; invalid points are counted, not kept.
-  void push(const ScanView& scan);
+  // With a region, only the points inside it are indexed.
+  void push(const ScanView& scan, const IndexRegion* region = nullptr);
   void clear();
 
   int capacity() const { return static_cast<int>(entries_.size()); }

@@ -33,7 +33,7 @@ class PcapReader {
   Next next(PcapRecord& r);
   const std::string& error() const { return error_; }
   std::uint64_t records() const { return records_; }
-  // Byte offset of the reader in the file (approximate for compressed input).
+  // Byte offset of the next record (pcapng: of the reader, which may be ahead).
   std::int64_t offset() const;
   std::int64_t file_size() const { return file_size_; }
 
@@ -44,6 +44,8 @@ class PcapReader {
   int link_type_ = -1;
   std::uint64_t records_ = 0;
   std::int64_t file_size_ = 0;
+  bool classic_ = false;     // classic pcap rather than pcapng
+  std::int64_t offset_ = 0;  // classic pcap: where the next record starts
   std::string error_;
 };
 

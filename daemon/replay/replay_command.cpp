@@ -1,0 +1,96 @@
+#include "replay_command.hpp"
+
+#include <cstdio>
+#include <memory>
+
+#include "replay.hpp"
+
+namespace uavtrack::replay {
+
+namespace {
+struct ReplayArgs {
+  ReplayRequest request;
+  std::string speed = "max";
+  std::string init;
+  std::string init_velocity;
+  std::string source_ip;
+  std::string model = "ekf";
+  bool quiet = false;
+};
+
+int run(ReplayArgs& a) {
+  ReplayRequest& q = a.request;
+  const auto speed = parse_speed(a.speed);
+  if (!speed) {
+    std::fprintf(stderr, "uavtrack replay: --speed %s: expected 'max' or a factor > 0\n", a.speed.c_str());
+    return 2;
+  }
+  q.speed = *speed;
+  if (!a.init.empty()) {
+    q.init = parse_xyz(a.init);
+    if (!q.init) {
+      std::fprintf(stderr, "uavtrack replay: --init %s: expected X,Y,Z in metres\n", a.init.c_str());
+      return 2;
+    }
+  }
+  if (!a.init_velocity.empty()) {
+    q.init_velocity = parse_xyz(a.init_velocity);
+    if (!q.init_velocity) {
+      std::fprintf(stderr, "uavtrack replay: --init-velocity %s: expected VX,VY,VZ in m/s\n",
+                   a.init_velocity.c_str());
+      return 2;
+    }
+  }
+  if (!a.source_ip.empty()) {
+    q.filter.source_ip = driver::parse_ipv4(a.source_ip);
+    if (!q.filter.source_ip) {
+      std::fprintf(stderr, "uavtrack replay: --source-ip %s: expected a dotted IPv4 address\n",
+                   a.source_ip.c_str());
+      return 2;
+    }
+  }
+  q.pipeline.tracker.model = a.model == "kf" ? core::MotionModel::kf_cv : core::MotionModel::ekf_ctrv;
+  if (!q.init) {
+    std::fprintf(stderr,
+                 "uavtrack replay: no start position: give --init X,Y,Z (automatic "
+                 "initialisation is not available yet); the capture is replayed without a track\n");
+  }
+  q.progress = !a.quiet;
+  const ReplayResult r = run_replay(q);
+  if (r.exit_code == 2) {
+    std::fprintf(stderr, "uavtrack replay: %s\n", r.error.c_str());
+    return 2;
+  }
+  std::fputs(format_summary(q, r).c_str(), stdout);
+  return r.exit_code;
+}
+}  // namespace
+
+void add_replay_command(CLI::App& app) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* c = app.add_subcommand(
+      "replay", "Replay a pcap/pcapng capture through the live decode and tracking path");
+  c->add_option("file", args->request.capture, "Capture file (pcap or pcapng)")->required();
+  c->add_option("--speed", args->speed, "'max' (as fast as possible), 1 (real time) or a factor")
+      ->capture_default_str();
+  c->add_flag("--loop", args->request.loop, "Replay again and again (each pass a fresh track)");
+  c->add_option("--init", args->init, "Start of the track: X,Y,Z in metres, sensor frame");
+  c->add_option("--init-velocity", args->init_velocity, "Initial velocity VX,VY,VZ in m/s");
+  c->add_option("--model", args->model, "Motion model")
+      ->check(CLI::IsMember({"kf", "ekf"}))
+      ->capture_default_str();
+  c->add_option("--data-port", args->request.filter.data_port, "UDP port of the point data")
+      ->capture_default_str();
+  c->add_option("--source-ip", args->source_ip, "Only datagrams from this device IP");
+  c->add_option("--out", args->request.out_tum, "States as a TUM trajectory (t x y z qx qy qz qw)");
+  c->add_option("--csv", args->request.out_csv,
+                "States with velocity, covariance, windows and status as CSV");
+  c->add_option("--truth", args->request.truth, "Ground truth (TUM) to report the RMSE against");
+  c->add_flag("--quiet", args->quiet, "No progress on stderr");
+  c->callback([args] {
+    const int code = run(*args);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace uavtrack::replay

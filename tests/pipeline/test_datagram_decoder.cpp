@@ -1,0 +1,72 @@
+#include "datagram_decoder.hpp"
+
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "uavtrack/driver/data_packet.hpp"
+
+using namespace uavtrack;
+
+namespace {
+// A full Horizon packet (type 2, 96 points) whose first point is at t_ns.
+std::vector<std::uint8_t> packet(std::int64_t t_ns) {
+  std::vector<core::Point> pts(96, core::Point{1.0F, 2.0F, 3.0F, 10, 0, 0});
+  const auto h = driver::make_packet_header(driver::DataType::extended_cartesian,
+                                            driver::TimestampType::none, t_ns, 0x200);
+  REQUIRE(h);
+  std::vector<std::uint8_t> out(driver::kMaxDataPacketSize);
+  const auto n = driver::encode_point_packet(out, *h, pts);
+  REQUIRE(n);
+  out.resize(*n);
+  return out;
+}
+constexpr std::int64_t kPacketNs = 96 * 4167;
+}  // namespace
+
+TEST_CASE("point packets decode into a block with per-point times") {
+  pipeline::DatagramDecoder d;
+  pipeline::PointBlock b;
+  REQUIRE(d.decode(packet(5'000'000), b));
+  CHECK(b.count == 96);
+  CHECK(b.points[0].t_ns == 5'000'000);
+  CHECK(b.points[95].t_ns == 5'000'000 + 95 * 4167);
+  CHECK(b.points[7].x == Approx(1.0));
+  CHECK(d.counters().packets == 1);
+  CHECK(d.counters().points == 96);
+  CHECK(d.counters().last_status_code == 0x200);
+}
+
+TEST_CASE("rejected datagrams are counted by reason, IMU packets are counted apart") {
+  pipeline::DatagramDecoder d;
+  pipeline::PointBlock b;
+  auto bad_version = packet(0);
+  bad_version[0] = 4;
+  CHECK_FALSE(d.decode(bad_version, b));
+  const std::vector<std::uint8_t> tiny = {5, 1};
+  CHECK_FALSE(d.decode(tiny, b));
+  auto odd_length = packet(0);
+  odd_length.pop_back();
+  CHECK_FALSE(d.decode(odd_length, b));
+  std::vector<std::uint8_t> imu(42, 0);
+  const auto h = driver::make_packet_header(driver::DataType::imu, driver::TimestampType::none, 0);
+  REQUIRE(driver::encode_imu_packet(imu, *h, driver::ImuSample{}));
+  CHECK_FALSE(d.decode(imu, b));
+  const auto& c = d.counters();
+  CHECK(c.rejected == 3);
+  CHECK(c.imu_packets == 1);
+  CHECK(c.rejected_by_reason[static_cast<std::size_t>(driver::DecodeError::bad_version)] == 1);
+  CHECK(c.rejected_by_reason[static_cast<std::size_t>(driver::DecodeError::truncated)] == 1);
+  CHECK(c.rejected_by_reason[static_cast<std::size_t>(driver::DecodeError::length_mismatch)] == 1);
+}
+
+TEST_CASE("a jump in sensor time is a gap, with the number of packets it lost") {
+  pipeline::DatagramDecoder d;
+  pipeline::PointBlock b;
+  std::int64_t t = 1'000'000;
+  for (int i = 0; i < 10; ++i, t += kPacketNs) REQUIRE(d.decode(packet(t), b));
+  CHECK(d.counters().gaps == 0);
+  t += 3 * kPacketNs;  // three packets missing
+  REQUIRE(d.decode(packet(t), b));
+  CHECK(d.counters().gaps == 1);
+  CHECK(d.counters().lost_packets_estimate == 3);
+}

@@ -1,0 +1,102 @@
+#include "tracking_pipeline.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "synthetic_capture.hpp"
+
+using namespace uavtrack;
+
+namespace {
+struct Collect final : pipeline::StateSink {
+  std::vector<pipeline::PublishedState> states;
+  void on_state(const pipeline::PublishedState& s) override { states.push_back(s); }
+};
+
+const Eigen::Vector3d kStart(14.0, 0.0, 1.5);
+
+// 1.5 s of a UAV on a 5 m/s circle, as Horizon data-packet payloads.
+std::vector<std::vector<std::uint8_t>> circle_packets(std::uint64_t seed) {
+  synthetic::StreamConfig c;
+  c.seed = seed;
+  c.background_points = 2000;
+  capture::SyntheticPacketStream stream(c, synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0));
+  std::vector<std::vector<std::uint8_t>> out;
+  for (int s = 0; s < 150; ++s) {
+    const std::string e = stream.next_scan([&](std::span<const std::uint8_t> p, core::TimeNs) {
+      out.emplace_back(p.begin(), p.end());
+    });
+    REQUIRE(e.empty());
+  }
+  return out;
+}
+
+std::vector<pipeline::PublishedState> run(const std::vector<std::vector<std::uint8_t>>& packets,
+                                          pipeline::PipelineConfig config) {
+  Collect sink;
+  pipeline::TrackingPipeline p(config, {&sink});
+  p.command_start(kStart);
+  p.start();
+  for (const auto& d : packets) p.push_datagram(d, pipeline::monotonic_ns());
+  p.finish();
+  const auto c = p.counters();
+  CHECK(c.decoder.packets == packets.size());
+  CHECK(c.states == sink.states.size());
+  return sink.states;
+}
+}  // namespace
+
+TEST_CASE("datagrams through the ring and the tracker thread become one state per scan") {
+  const auto packets = circle_packets(21);
+  pipeline::PipelineConfig config;
+  config.wait_when_full = true;
+  const auto states = run(packets, config);
+  // 150 scans of 25 packets each; the last scan is emitted at finish().
+  REQUIRE(states.size() == 150);
+  const synthetic::Trajectory truth = synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0);
+  double sum2 = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto& s = states[i];
+    CHECK(s.sequence == i + 1);
+    CHECK(s.latency_ns >= 0);
+    REQUIRE(s.state.has_estimate);
+    const double t = core::to_seconds(s.state.t_ns - 1'000'000'000);
+    if (t < 0.3) continue;
+    sum2 += (s.state.position - truth(t)).squaredNorm();
+    ++n;
+  }
+  CHECK(std::sqrt(sum2 / n) < 0.05);
+}
+
+TEST_CASE("the same datagrams give the same states, whatever the ring size and timing") {
+  const auto packets = circle_packets(22);
+  pipeline::PipelineConfig a, b;
+  a.wait_when_full = b.wait_when_full = true;
+  b.ring_blocks = 16;  // the producer waits often
+  const auto sa = run(packets, a);
+  const auto sb = run(packets, b);
+  REQUIRE(sa.size() == sb.size());
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    CHECK(sa[i].state.t_ns == sb[i].state.t_ns);
+    CHECK(sa[i].state.position == sb[i].state.position);
+    CHECK(sa[i].state.covariance == sb[i].state.covariance);
+  }
+}
+
+TEST_CASE("live mode: a full ring drops and counts, never blocks, commands reach the tracker") {
+  const auto packets = circle_packets(23);
+  pipeline::PipelineConfig config;
+  config.ring_blocks = 8;
+  Collect sink;
+  pipeline::TrackingPipeline p(config, {&sink});
+  for (int i = 0; i < 20; ++i) p.push_datagram(packets[static_cast<std::size_t>(i)], 1);
+  CHECK(p.counters().ring_drops == 12);  // the tracker thread is not running yet
+  CHECK(p.counters().ring_high_water == 8);
+  p.start();
+  p.command_reset();
+  p.finish();
+  REQUIRE_FALSE(sink.states.empty());
+  for (const auto& s : sink.states) CHECK(s.state.status == core::TrackStatus::waiting);
+}
