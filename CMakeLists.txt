@@ -37,6 +37,7 @@ add_subdirectory(daemon)
 
 if(UAVTRACK_FUZZ)
   add_subdirectory(fuzz/driver)
+  add_subdirectory(fuzz/pcap)
 endif()
 
 if(UAVTRACK_BUILD_TESTS)

@@ -7,3 +7,15 @@ uavtrack_warnings(uavtrack_bench)
 # Replaces the global operator new to count allocations: linked into the program only.
 add_library(uavtrack_alloc_counter OBJECT alloc_counter.cpp)
 uavtrack_warnings(uavtrack_alloc_counter)
+
+add_library(uavtrack_replay_bench STATIC replay_bench.cpp)
+target_include_directories(uavtrack_replay_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavtrack_replay_bench PUBLIC uavtrack_replay uavtrack_synthetic_capture)
+uavtrack_warnings(uavtrack_replay_bench)
+
+find_package(CLI11 REQUIRED)
+add_library(uavtrack_bench_command STATIC bench_command.cpp)
+target_link_libraries(uavtrack_bench_command
+  PUBLIC CLI11::CLI11 PRIVATE uavtrack_bench uavtrack_replay_bench uavtrack_driver_bench)
+target_include_directories(uavtrack_bench_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+uavtrack_warnings(uavtrack_bench_command)

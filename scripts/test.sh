@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
 # The test command: installs the dependencies, then builds and runs the whole test suite twice,
-# once optimised and once under AddressSanitizer + UndefinedBehaviorSanitizer.
-# Usage: scripts/test.sh [release|asan ...]   (default: both)
+# once optimised and once under AddressSanitizer + UndefinedBehaviorSanitizer, and gives each
+# libFuzzer target a short run (scripts/fuzz.sh; FUZZ_SECONDS sets its length).
+# Usage: scripts/test.sh [release|asan|fuzz ...]   (default: all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh
 
 presets=("$@")
-[ ${#presets[@]} -gt 0 ] || presets=(release asan)
+# The fuzz run goes first so that the output ends with the test runner's summary.
+[ ${#presets[@]} -gt 0 ] || presets=(fuzz release asan)
 jobs=$(nproc 2>/dev/null || echo 2)
 
 for preset in "${presets[@]}"; do
+  if [ "$preset" = fuzz ]; then
+    bash scripts/fuzz.sh
+    continue
+  fi
   echo "=== ${preset}: configure and build"
   cmake --preset "${preset}" >/dev/null
   cmake --build --preset "${preset}" -j "${jobs}"

@@ -306,7 +306,9 @@ class DualTracker::Impl {
       : c_(validated(c)),
         window_(c.window_capacity, c.cell_size_m),
         cv_(std::make_unique<TrackerImpl<KfCv>>(c)),
-        current_(cv_.get()) {
+        current_(cv_.get()),
+        index_radius_(c.index_radius_m > 0.0 ? c.index_radius_m
+                      : c.max_search_radius_m + (c.motion_compensated_search ? 2.0 : 7.0)) {
     if (c.model == MotionModel::ekf_ctrv) ctrv_ = std::make_unique<TrackerImpl<EkfCtrv>>(c);
   }
 
@@ -337,8 +339,8 @@ class DualTracker::Impl {
     }
     have_scan_ = true;
     last_scan_t_ = scan.t_ns;
-    if (c_.index_radius_m > 0.0 && current_->active()) {
-      const IndexRegion region{current_->estimate().position, c_.index_radius_m};
+    if (current_->active()) {
+      const IndexRegion region{current_->estimate().position, index_radius_};
       window_.push(scan, &region);
     } else {
       window_.push(scan);
@@ -369,6 +371,7 @@ class DualTracker::Impl {
   std::unique_ptr<ModelTracker> cv_;
   std::unique_ptr<ModelTracker> ctrv_;  // only for the EKF
   ModelTracker* current_;               // the one that runs the track
+  double index_radius_;
   TrackStatus status_ = TrackStatus::waiting;
   bool have_scan_ = false;
   TimeNs last_scan_t_ = 0;

@@ -50,11 +50,11 @@ ScanGrid::Cell& ScanGrid::find_or_insert(std::uint64_t key) {
 }
 
 void ScanGrid::build(std::span<const Point> points) {
-  // Load factor at most 1/2. The table's memory is kept for the largest scan seen (at least
-  // kMinCapacity); cells of earlier builds carry older generations and read as empty.
-  const std::size_t want = std::bit_ceil(std::max<std::size_t>(16, 2 * points.size()));
+  // Load factor at most 1/4 (short probe runs). The table's memory is kept for the largest scan
+  // seen (at least kMinCapacity); cells of earlier builds carry older generations and read empty.
+  const std::size_t want = std::bit_ceil(std::max<std::size_t>(16, 4 * points.size()));
   if (table_.size() < want) {
-    table_.assign(std::bit_ceil(2 * std::max(kMinCapacity, points.size())), Cell{});
+    table_.assign(std::bit_ceil(4 * std::max(kMinCapacity, points.size())), Cell{});
     generation_ = 0;
   }
   mask_ = want - 1;

@@ -1,7 +1,7 @@
 # Captures: link-layer frames to UDP datagrams (sans-IO), and pcap/pcapng reading and writing
 # through libpcap.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET GLOBAL libpcap)
 
 add_library(uavtrack_pcap STATIC
   src/capture_source.cpp

@@ -70,6 +70,16 @@ struct Recorder {
     const std::lock_guard lock(mutex);
     return imu_packets;
   }
+  // Every event, one per line, for failure messages.
+  std::string transcript() {
+    const std::lock_guard lock(mutex);
+    std::string out;
+    for (const auto& e : events) {
+      out += std::string(to_string(e.kind)) + " [" + std::string(to_string(e.state)) + "] " +
+             e.text + "\n";
+    }
+    return out;
+  }
   std::vector<Point> returns_copy() {
     const std::lock_guard lock(mutex);
     return returns;
@@ -196,7 +206,9 @@ TEST_CASE("session connects to the emulator and points flow", "[driver][integrat
   REQUIRE(wait_until([&rig] { return rig.recorder.imu_count() >= 20; }, 2s));
   REQUIRE(wait_until([&rig] { return rig.session.snapshot().stats.packet_rate_hz > 0.0; }, 2s));
 
+  const std::size_t seen = rig.recorder.packet_count();  // counted before each callback runs
   const auto snap = rig.session.snapshot();
+  INFO(rig.recorder.transcript());
   CHECK(snap.state == SessionState::streaming);
   REQUIRE(snap.device.has_value());
   CHECK(snap.device->broadcast_code == "EMU0HORIZON0001");
@@ -207,7 +219,7 @@ TEST_CASE("session connects to the emulator and points flow", "[driver][integrat
   CHECK(snap.work_state == WorkState::normal);
   CHECK(snap.stats.handshakes == 1);
   CHECK(snap.stats.foreign_datagrams == 0);
-  CHECK(snap.stats.point_packets >= rig.recorder.packet_count() - 1);
+  CHECK(snap.stats.point_packets >= seen);
   CHECK(rig.recorder.count(Kind::connected) == 1);
   CHECK(rig.recorder.count(Kind::streaming) == 1);
 

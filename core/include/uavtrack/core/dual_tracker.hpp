@@ -46,9 +46,11 @@ struct DualTrackerConfig {
   double lost_after_s = 1.0;         // no measurement for this long: the track is lost
   double cell_size_m = 0.5;          // voxel size of the per-scan index
   int bootstrap_scans = 20;          // EKF: scans on the CV filter before CTRV takes over
-  // While a track runs, only points within this distance of it are indexed (0: every point). It
-  // must cover the UAV's motion over the dense window (10 m/s * 0.5 s) plus the search radius.
-  double index_radius_m = 10.0;
+  // While a track runs, only points within this distance of it are indexed: they are all a search
+  // can reach. 0 chooses it: with motion-compensated search each scan is searched near where the
+  // track was when it arrived, so max_search_radius_m + 2 m (velocity error over the window);
+  // without, the UAV's motion over the dense window is added (10 m/s * 0.5 s).
+  double index_radius_m = 0.0;
   WeightingConfig weighting;
   MeasurementNoiseConfig noise;
   ProcessNoise process;

@@ -1,0 +1,103 @@
+#include "bench_command.hpp"
+
+#include <cstdio>
+#include <memory>
+
+#include "replay_bench.hpp"
+#include "tracker_bench.hpp"
+#include "uavtrack/driver/bench/decode_bench.hpp"
+
+namespace uavtrack::bench {
+
+namespace {
+void add_tracker(CLI::App& bench) {
+  struct Args {
+    TrackerBenchOptions options;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = bench.add_subcommand(
+      "tracker", "Per-scan cost of the dual tracker with full windows vs the KD-tree reference");
+  c->add_option("--scans", a->options.scans, "Scans measured")->check(CLI::Range(10, 100000));
+  c->add_option("--reference-scans", a->options.reference_scans, "Scans of the reference")
+      ->check(CLI::Range(5, 10000));
+  c->add_option("--seed", a->options.seed, "Seed of the synthetic stream");
+  c->add_flag("--json", a->json, "One JSON object on stdout");
+  c->callback([a] {
+    const TrackerBenchResult r = run_tracker_bench(a->options);
+    if (a->json) {
+      std::printf("%s\n", to_json(r).c_str());
+      return;
+    }
+    std::printf("dual tracker, full windows (AST %d, ADT %d scans of %d points)\n", r.ast_window,
+                r.adt_window, r.points_per_scan);
+    std::printf("  median %.1f us, p99 %.1f us per scan, %.3f allocations per scan\n",
+                r.dual_us_median, r.dual_us_p99, r.allocs_per_scan);
+    std::printf("reference (KD-tree over the window every scan): median %.1f us\n",
+                r.reference_us_median);
+    std::printf("speedup %.1fx\n", r.speedup);
+  });
+}
+
+void add_replay(CLI::App& bench) {
+  struct Args {
+    ReplayBenchOptions options;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = bench.add_subcommand(
+      "replay", "Replay speed (capture seconds per wall second) and peak memory at --speed max");
+  c->add_option("--seconds", a->options.seconds, "Length of the synthetic capture")
+      ->check(CLI::Range(1.0, 3600.0))
+      ->capture_default_str();
+  c->add_option("--capture", a->options.capture, "Replay this capture instead");
+  c->add_option("--init", a->options.init, "Start of the track for --capture (X,Y,Z)");
+  c->add_flag("--json", a->json, "One JSON object on stdout");
+  c->callback([a] {
+    const ReplayBenchResult r = run_replay_bench(a->options);
+    if (!r.error.empty()) {
+      std::fprintf(stderr, "uavtrack bench replay: %s\n", r.error.c_str());
+      throw CLI::RuntimeError(2);
+    }
+    if (a->json) {
+      std::printf("%s\n", to_json(r).c_str());
+      return;
+    }
+    std::printf("replayed %.1f s of capture (%.0f MB, %llu packets) in %.3f s: %.0fx real time\n",
+                r.capture_seconds, r.capture_mb, static_cast<unsigned long long>(r.packets),
+                r.wall_seconds, r.realtime_factor);
+    std::printf("peak RSS %.1f MB\n", r.peak_rss_mb);
+  });
+}
+
+void add_decode(CLI::App& bench) {
+  struct Args {
+    std::size_t packets = 2'000'000;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = bench.add_subcommand("decode", "Decoding Horizon data packets (type 2) into points");
+  c->add_option("--packets", a->packets, "Packets decoded")->capture_default_str();
+  c->add_flag("--json", a->json, "One JSON object on stdout");
+  c->callback([a] {
+    const driver::bench::DecodeBenchResult r = driver::bench::bench_decode(a->packets);
+    if (a->json) {
+      std::printf("{\"packets\": %zu, \"ns_per_packet\": %.1f, \"packets_per_second\": %.0f}\n",
+                  r.packets, r.ns_per_packet, r.packets_per_second);
+      return;
+    }
+    std::printf("%zu packets in %.3f s: %.1f ns per packet, %.2f M packets/s (%zu points)\n",
+                r.packets, r.seconds, r.ns_per_packet, r.packets_per_second / 1e6, r.points);
+  });
+}
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print figures");
+  bench->require_subcommand(1);
+  add_tracker(*bench);
+  add_replay(*bench);
+  add_decode(*bench);
+}
+
+}  // namespace uavtrack::bench

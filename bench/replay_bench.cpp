@@ -1,0 +1,79 @@
+#include "replay_bench.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "replay.hpp"
+#include "synthetic_capture.hpp"
+
+namespace uavtrack::bench {
+
+namespace {
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+}  // namespace
+
+ReplayBenchResult run_replay_bench(const ReplayBenchOptions& o) {
+  ReplayBenchResult r;
+  std::string path = o.capture;
+  std::filesystem::path temp;
+  if (path.empty()) {
+    temp = std::filesystem::temp_directory_path() /
+           ("uavtrack-bench-replay-" + std::to_string(::getpid()) + ".pcap");
+    capture::SyntheticCaptureSpec spec;
+    spec.stream.background_points = 2000;
+    for (double a = 0.0; a < 6.28; a += 0.8)
+      spec.stream.clutter.emplace_back(9.0 + 5.7 * std::cos(a), 5.7 * std::sin(a), 1.5);
+    spec.trajectory = synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0);
+    spec.seconds = o.seconds;
+    const auto w = capture::write_synthetic_capture(spec, temp.string(), temp.string() + ".gt.tum");
+    if (!w.ok) {
+      r.error = w.error;
+      return r;
+    }
+    path = temp.string();
+  }
+  std::error_code ec;
+  r.capture_mb = static_cast<double>(std::filesystem::file_size(path, ec)) / 1e6;
+
+  replay::ReplayRequest q;
+  q.capture = path;
+  q.init = replay::parse_xyz(o.init);
+  q.progress = false;
+  const replay::ReplayResult res = replay::run_replay(q);
+  if (!temp.empty()) {
+    std::filesystem::remove(temp, ec);
+    std::filesystem::remove(temp.string() + ".gt.tum", ec);
+  }
+  if (res.exit_code != 0) {
+    r.error = res.error;
+    return r;
+  }
+  r.capture_seconds = res.capture_seconds;
+  r.wall_seconds = res.wall_seconds;
+  r.realtime_factor = res.wall_seconds > 0 ? res.capture_seconds / res.wall_seconds : 0.0;
+  r.peak_rss_mb = peak_rss_mb();
+  r.packets = res.pipeline.decoder.packets;
+  r.states = res.states;
+  return r;
+}
+
+std::string to_json(const ReplayBenchResult& r) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "{\"capture_seconds\": %.2f, \"capture_mb\": %.1f, \"wall_seconds\": %.3f, "
+                "\"realtime_factor\": %.1f, \"peak_rss_mb\": %.1f, \"packets\": %llu, "
+                "\"states\": %llu}",
+                r.capture_seconds, r.capture_mb, r.wall_seconds, r.realtime_factor, r.peak_rss_mb,
+                static_cast<unsigned long long>(r.packets), static_cast<unsigned long long>(r.states));
+  return buf;
+}
+
+}  // namespace uavtrack::bench
