@@ -25,7 +25,8 @@ inline boost::asio::ip::udp::endpoint to_asio(const Endpoint& ep) {
 // Parses a dotted IPv4 address; throws std::invalid_argument naming `what` if it is not one.
 boost::asio::ip::address_v4 parse_address(const std::string& text, const char* what);
 
-// Opens an IPv4 UDP socket and binds it; throws std::system_error on failure.
+// Opens an IPv4 UDP socket and binds it (port 0: ephemeral); throws std::system_error on failure.
+// reuse_address applies to fixed ports only.
 void open_and_bind(boost::asio::ip::udp::socket& socket, const boost::asio::ip::address_v4& address,
                    std::uint16_t port, bool reuse_address);
 
