@@ -13,7 +13,6 @@ target_include_directories(uavtrack_replay_bench PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(uavtrack_replay_bench PUBLIC uavtrack_replay uavtrack_synthetic_capture)
 uavtrack_warnings(uavtrack_replay_bench)
 
-find_package(CLI11 REQUIRED)
 add_library(uavtrack_bench_command STATIC bench_command.cpp)
 target_link_libraries(uavtrack_bench_command
   PUBLIC CLI11::CLI11 PRIVATE uavtrack_bench uavtrack_replay_bench uavtrack_driver_bench)

@@ -33,6 +33,8 @@ struct EmulateArgs {
   double host_timeout_s = 3.0;
   std::uint64_t seed = 1;
   bool allow_non_loopback = false;
+  std::string capture;  // stream this capture's point packets instead of the demo scene
+  bool loop = false;
 };
 CLI::App* add_emulate_command(CLI::App& app, EmulateArgs& args);
 int run_emulate(const EmulateArgs& args);

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "driver_commands.hpp"
+#include "uavtrack/driver/emulator/capture_packet_feed.hpp"
 #include "uavtrack/driver/emulator/demo_scene.hpp"
 #include "uavtrack/driver/emulator/emulator.hpp"
 
@@ -65,6 +66,9 @@ CLI::App* add_emulate_command(CLI::App& app, EmulateArgs& args) {
   cmd->add_option("--seed", args.seed, "Seed of the fault injector")->capture_default_str();
   cmd->add_flag("--allow-non-loopback", args.allow_non_loopback,
                 "Also send to addresses outside 127.0.0.0/8");
+  cmd->add_option("--capture", args.capture,
+                  "Stream the point packets of this capture (pcap/pcapng, data port 56001)");
+  cmd->add_flag("--loop", args.loop, "With --capture: start again at its end");
   return cmd;
 }
 
@@ -103,9 +107,20 @@ int run_emulate(const EmulateArgs& args) {
   net.cmd_port = args.cmd_port;
   net.allow_non_loopback = args.allow_non_loopback;
 
+  std::shared_ptr<PacketFeed> feed;
+  if (args.capture.empty()) {
+    feed = std::make_shared<PointPacketFeed>(std::make_shared<DemoScene>());
+  } else {
+    auto from_capture = std::make_shared<CapturePacketFeed>(args.capture, driver::CaptureFilter{}, args.loop);
+    if (!from_capture->ok()) {
+      std::fprintf(stderr, "uavtrack emulate: %s\n", from_capture->error().c_str());
+      return 2;
+    }
+    feed = from_capture;
+  }
+
   try {
-    Emulator emulator(config, std::make_shared<PointPacketFeed>(std::make_shared<DemoScene>()),
-                      net);
+    Emulator emulator(config, feed, net);
     emulator.start();
     const auto cmd = emulator.command_endpoint();
     std::fprintf(stderr, "emulating Horizon %s at %s, broadcasting to %s:%u; Ctrl-C to stop\n",

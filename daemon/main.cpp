@@ -4,6 +4,7 @@
 
 #include "bench_command.hpp"
 #include "driver_commands.hpp"
+#include "record_command.hpp"
 #include "replay_command.hpp"
 #include "sim_command.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   uavtrack::bench::add_bench_command(app);
   uavtrack::replay::add_replay_command(app);
   uavtrack::capture::add_sim_command(app);
+  uavtrack::live::add_record_command(app);
 
   uavtrack::daemon::DiscoverArgs discover_args;
   CLI::App* discover = uavtrack::daemon::add_discover_command(app, discover_args);

@@ -32,6 +32,7 @@ uavtrack_warnings(uavtrack_driver)
 # A Horizon emulator on the same codec: sans-IO EmulatorLogic, packet feeds, faults, demo scene,
 # and its Asio wrapper. The integration-test partner of the session and the demo without a device.
 add_library(uavtrack_emulator STATIC
+  emulator/src/capture_packet_feed.cpp
   emulator/src/demo_scene.cpp
   emulator/src/emulator.cpp
   emulator/src/emulator_logic.cpp
@@ -40,7 +41,7 @@ add_library(uavtrack_emulator STATIC
 )
 add_library(uavtrack::emulator ALIAS uavtrack_emulator)
 target_include_directories(uavtrack_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/emulator/include)
-target_link_libraries(uavtrack_emulator PUBLIC uavtrack_driver)
+target_link_libraries(uavtrack_emulator PUBLIC uavtrack_driver uavtrack_pcap)
 uavtrack_warnings(uavtrack_emulator)
 
 # Micro-benchmarks of the codec, callable from the `uavtrack bench` command.

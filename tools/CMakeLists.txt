@@ -8,7 +8,6 @@ target_include_directories(uavtrack_synthetic_capture PUBLIC capture)
 target_link_libraries(uavtrack_synthetic_capture PUBLIC uavtrack_synthetic uavtrack_pcap)
 uavtrack_warnings(uavtrack_synthetic_capture)
 
-find_package(CLI11 REQUIRED)
 add_library(uavtrack_sim_command STATIC capture/sim_command.cpp)
 target_link_libraries(uavtrack_sim_command PUBLIC uavtrack_synthetic_capture CLI11::CLI11)
 uavtrack_warnings(uavtrack_sim_command)

@@ -1,4 +1,3 @@
-find_package(CLI11 REQUIRED)
 add_library(uavtrack_replay STATIC replay.cpp replay_command.cpp)
 target_include_directories(uavtrack_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack_replay PUBLIC uavtrack_pipeline uavtrack_pcap CLI11::CLI11)

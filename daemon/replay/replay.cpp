@@ -184,7 +184,8 @@ std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
   o << "\n";
   o << "gaps      " << p.decoder.gaps << " in sensor time (about " << p.decoder.lost_packets_estimate
     << " packets lost)\n";
-  o << "points    " << p.tracker.points.accepted << " used, " << p.tracker.points.no_return
+  o << "points    " << p.tracker.points.accepted << " near the track (indexed), "
+    << p.tracker.points.outside_region << " elsewhere, " << p.tracker.points.no_return
     << " no-return, " << p.tracker.points.non_finite << " non-finite, " << p.scans.late_points
     << " late\n";
   o << "scans     " << p.scans.scans << " (" << p.scans.empty_scans << " empty), " << r.states

@@ -42,7 +42,7 @@ int run(ReplayArgs& a) {
     }
   }
   if (!a.source_ip.empty()) {
-    q.filter.source_ip = driver::parse_ipv4(a.source_ip);
+    q.filter.source_ip = driver::parse_ipv4_host_order(a.source_ip);
     if (!q.filter.source_ip) {
       std::fprintf(stderr, "uavtrack replay: --source-ip %s: expected a dotted IPv4 address\n",
                    a.source_ip.c_str());

@@ -7,6 +7,7 @@ add_library(uavtrack_pcap STATIC
   src/capture_source.cpp
   src/pcap_reader.cpp
   src/pcap_writer.cpp
+  src/rotating_pcap_writer.cpp
   src/udp_frame.cpp
 )
 target_include_directories(uavtrack_pcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

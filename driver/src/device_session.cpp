@@ -114,6 +114,12 @@ struct DeviceSession::Impl {
                                          std::span<const std::uint8_t>(data_buf.data(), n), points);
               have_events = logic.has_events();
             }
+            // Malformed datagrams from the device go on too: the recorder keeps what came, and
+            // the pipeline's decoder counts them as replay does.
+            if (r.verdict != DataVerdict::foreign && callbacks.on_datagram) {
+              callbacks.on_datagram(std::span<const std::uint8_t>(data_buf.data(), n),
+                                    detail::from_asio(data_from));
+            }
             if (r.verdict == DataVerdict::points && callbacks.on_points) {
               callbacks.on_points(r.points, points.first(r.points.point_count));
             } else if (r.verdict == DataVerdict::imu && callbacks.on_imu) {

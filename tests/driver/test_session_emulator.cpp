@@ -1,6 +1,7 @@
 // DeviceSession against the emulator over real UDP on loopback. The emulator sits on 127.0.0.2,
 // the host on 127.0.0.1, a stranger on 127.0.0.3; every port is ephemeral, so tests can run in
 // parallel.
+#include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 #include <catch2/catch.hpp>
@@ -132,7 +133,10 @@ struct Rig {
                    recorder.point_packet(p, pts);
                  },
                  [this](const ImuPacket& p) { recorder.imu(p); },
-                 [this](const SessionEvent& e) { recorder.event(e); }},
+                 [this](const SessionEvent& e) { recorder.event(e); },
+                 [this](std::span<const std::uint8_t>, const Endpoint& from) {
+                   if (from.ip == kDeviceIp) ++datagrams_from_device;
+                 }},
                 buffer),
         queue(std::make_shared<QueuedPointFeed>()),
         emulator(emulator_config(session.broadcast_port()),
@@ -145,6 +149,7 @@ struct Rig {
   }
 
   Recorder recorder;
+  std::atomic<std::size_t> datagrams_from_device{0};  // raw data datagrams handed over
   std::array<Point, kMaxPointsPerPacket> buffer{};
   DeviceSession session;
   std::shared_ptr<QueuedPointFeed> queue;
@@ -205,6 +210,8 @@ TEST_CASE("session connects to the emulator and points flow", "[driver][integrat
   }
   REQUIRE(wait_until([&rig] { return rig.recorder.imu_count() >= 20; }, 2s));
   REQUIRE(wait_until([&rig] { return rig.session.snapshot().stats.packet_rate_hz > 0.0; }, 2s));
+  // Each accepted datagram also reaches on_datagram as raw bytes, points and IMU alike.
+  CHECK(rig.datagrams_from_device.load() >= 20);
 
   const std::size_t seen = rig.recorder.packet_count();  // counted before each callback runs
   const auto snap = rig.session.snapshot();

@@ -22,7 +22,7 @@ TEST_CASE("the source keeps datagrams to the data port from the chosen device, c
     w.write(4000, {0x7F000002, 0x7F000001, 60001, 56001, payload});
   }
   CaptureFilter f;
-  f.source_ip = parse_ipv4("127.0.0.2");
+  f.source_ip = parse_ipv4_host_order("127.0.0.2");
   CaptureSource src(path, f);
   REQUIRE(src.ok());
   CapturedDatagram d;
@@ -53,7 +53,7 @@ TEST_CASE("an unsupported link type is refused with the file and the type") {
 }
 
 TEST_CASE("parse_ipv4") {
-  CHECK(parse_ipv4("127.0.0.1") == 0x7F000001u);
-  CHECK_FALSE(parse_ipv4("127.0.0"));
-  CHECK_FALSE(parse_ipv4("localhost"));
+  CHECK(parse_ipv4_host_order("127.0.0.1") == 0x7F000001u);
+  CHECK_FALSE(parse_ipv4_host_order("127.0.0"));
+  CHECK_FALSE(parse_ipv4_host_order("localhost"));
 }

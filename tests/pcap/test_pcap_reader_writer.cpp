@@ -5,6 +5,7 @@
 #include "temp_dir.hpp"
 #include "uavtrack/driver/pcap_reader.hpp"
 #include "uavtrack/driver/pcap_writer.hpp"
+#include "uavtrack/driver/rotating_pcap_writer.hpp"
 
 using namespace uavtrack::driver;
 
@@ -108,4 +109,31 @@ TEST_CASE("the writer reports a path it cannot create") {
   PcapWriter w("/nonexistent-folder/x.pcap");
   CHECK_FALSE(w.ok());
   CHECK_THAT(w.error(), Catch::Contains("x.pcap"));
+}
+
+TEST_CASE("rotation starts a new numbered file by size and by age") {
+  TempDir dir("pcap-rotate");
+  std::vector<std::uint8_t> payload(1000);
+  const UdpDatagram d{0x7F000002, 0x7F000001, 60001, 56001, payload};
+  {
+    RotatingPcapWriter w(dir.file("size.pcap"), {3 * (16 + 1042) + 24, 0});  // 3 records a file
+    REQUIRE(w.ok());
+    for (int i = 0; i < 7; ++i) REQUIRE(w.write(i * 1000, d));
+    CHECK(w.files() == 3);
+    CHECK(w.current_path() == dir.file("size-0002.pcap"));
+  }
+  for (const char* f : {"size-0000.pcap", "size-0001.pcap", "size-0002.pcap"}) {
+    PcapReader r(dir.file(f));
+    REQUIRE(r.ok());
+    PcapRecord rec;
+    int n = 0;
+    while (r.next(rec) == PcapReader::Next::record) ++n;
+    CHECK(n == (std::string(f) == "size-0002.pcap" ? 1 : 3));
+  }
+  RotatingPcapWriter by_age(dir.file("age.pcap"), {0, 1'000'000'000});
+  for (int i = 0; i < 5; ++i) REQUIRE(by_age.write(i * 600'000'000LL, d));  // 0, 0.6 | 1.2, 1.8 | 2.4
+  CHECK(by_age.files() == 3);
+  RotatingPcapWriter plain(dir.file("plain.pcap"), {});
+  REQUIRE(plain.write(0, d));
+  CHECK(plain.current_path() == dir.file("plain.pcap"));
 }

@@ -17,55 +17,13 @@
 
 #include "replay.hpp"
 #include "synthetic_capture.hpp"
+#include "tcpdump.hpp"
 #include "temp_dir.hpp"
 #include "uavtrack/driver/pcap_writer.hpp"
-
-extern char** environ;
 
 using namespace uavtrack;
 
 namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Tcpdump {
- public:
-  Tcpdump(const std::string& out, const std::string& log, std::uint16_t port) {
-    const std::string filter = "udp and dst port " + std::to_string(port);
-    const std::string cmd = "exec tcpdump -i lo -n -U --immediate-mode -B 16384 -Z root -w '" + out + "' '" +
-                            filter + "' 2>'" + log + "'";
-    const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-    REQUIRE(posix_spawn(&pid_, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
-    // tcpdump says "listening on lo" once it captures.
-    for (int i = 0; i < 100 && slurp(log).find("listening on") == std::string::npos; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    INFO(slurp(log));
-    REQUIRE(slurp(log).find("listening on") != std::string::npos);
-  }
-  // Stops it and returns its exit status.
-  int stop() {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the last packets land
-    kill(pid_, SIGINT);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return status;
-  }
-  ~Tcpdump() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
-};
-
 int udp_socket(const char* ip, std::uint16_t port) {
   const int s = socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in a{};
@@ -128,7 +86,7 @@ TEST_CASE("a capture by the real tcpdump replays to the same states as our own w
     replay::ReplayRequest q;
     q.capture = capture;
     q.filter.data_port = port;
-    q.filter.source_ip = driver::parse_ipv4("127.0.0.2");
+    q.filter.source_ip = driver::parse_ipv4_host_order("127.0.0.2");
     q.init = Eigen::Vector3d(14.0, 0.0, 1.5);
     q.out_tum = out;
     q.progress = false;

@@ -4,7 +4,7 @@
 
 namespace uavtrack::driver {
 
-std::optional<std::uint32_t> parse_ipv4(const std::string& dotted) {
+std::optional<std::uint32_t> parse_ipv4_host_order(const std::string& dotted) {
   in_addr a{};
   if (inet_pton(AF_INET, dotted.c_str(), &a) != 1) return std::nullopt;
   return ntohl(a.s_addr);

@@ -36,6 +36,9 @@ struct DeviceSessionCallbacks {
   std::function<void(const PointPacket& packet, std::span<const core::Point> points)> on_points;
   std::function<void(const ImuPacket& packet)> on_imu;
   std::function<void(const SessionEvent& event)> on_event;
+  // Every data datagram from the connected device (points, IMU or malformed), as it came: the
+  // recorder writes these bytes, and the tracking pipeline decodes them as replay does.
+  std::function<void(std::span<const std::uint8_t> payload, const Endpoint& from)> on_datagram;
 };
 
 class DeviceSession {

@@ -51,6 +51,7 @@ class CaptureSource {
   std::string error_;
 };
 
-std::optional<std::uint32_t> parse_ipv4(const std::string& dotted);
+// "a.b.c.d" as a host-order integer (127.0.0.1 is 0x7F000001).
+std::optional<std::uint32_t> parse_ipv4_host_order(const std::string& dotted);
 
 }  // namespace uavtrack::driver

@@ -1,0 +1,17 @@
+# The daemon's configuration: the YAML file, its command-line overrides, logging setup.
+include(GNUInstallDirs)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(uavtrack_config STATIC daemon_config.cpp logging.cpp)
+target_include_directories(uavtrack_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavtrack_config PUBLIC uavtrack_core uavtrack_driver_codec Eigen3::Eigen
+                                             spdlog::spdlog PRIVATE yaml-cpp)
+uavtrack_warnings(uavtrack_config)
+
+add_library(uavtrack_config_cli STATIC config_cli.cpp)
+target_link_libraries(uavtrack_config_cli PUBLIC uavtrack_config CLI11::CLI11)
+target_compile_definitions(uavtrack_config_cli PRIVATE
+  UAVTRACK_DEFAULT_CONFIG="${CMAKE_INSTALL_FULL_SYSCONFDIR}/uavtrack/uavtrack.yaml")
+uavtrack_warnings(uavtrack_config_cli)
