@@ -6,12 +6,14 @@
 #include "driver_commands.hpp"
 #include "record_command.hpp"
 #include "replay_command.hpp"
+#include "run_command.hpp"
 #include "sim_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"uavtrack: track a UAV with a Livox Horizon and broadcast its state over LCM"};
   app.require_subcommand(1);
 
+  uavtrack::run::add_run_command(app);
   uavtrack::bench::add_bench_command(app);
   uavtrack::replay::add_replay_command(app);
   uavtrack::capture::add_sim_command(app);

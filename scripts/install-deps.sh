@@ -14,6 +14,16 @@ packages=(
   tcpdump            # tests: captures written by the real tool
   wireshark-common   # tests: editcap converts captures to pcapng
   clang-14 libclang-rt-14-dev  # libFuzzer targets
+  liblcm-dev         # daemon: LCM C/C++ library of the state, status and command messages
+  liblcm-bin         # build: lcm-gen generates the message code; lcm-spy, lcm-logger for users
+  liblcm-java        # build: lcm.jar to compile the message types jar that lcm-spy decodes with
+  libglib2.0-dev     # build: lcm.pc requires glib-2.0, so pkg-config finds LCM only with it
+  openjdk-17-jdk-headless  # build: javac and jar for the message types jar
+  libyaml-cpp-dev    # daemon: the YAML configuration file
+  libspdlog-dev      # daemon: logging
+  libsystemd-dev     # daemon: sd_notify (READY, STATUS, WATCHDOG) for the systemd unit
+  systemd            # tests: systemd-analyze rates the unit's hardening
+  iproute2           # tests: ip netns for the LCM multicast test in a private namespace
 )
 
 missing=()

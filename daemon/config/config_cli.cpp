@@ -6,8 +6,9 @@ const char* default_config_path() { return UAVTRACK_DEFAULT_CONFIG; }
 
 void add_config_options(CLI::App& app, ConfigArgs& args) {
   app.add_option("-c,--config", args.path, "configuration file (YAML)")->capture_default_str();
-  app.add_option("--set", args.sets,
-                 "override one key, e.g. --set tracker.model=kf_cv --set track.start_position=[1,2,3]")
+  app.add_option(
+         "--set", args.sets,
+         "override one key, e.g. --set tracker.model=kf_cv --set track.start_position=[1,2,3]")
       ->type_name("KEY=VALUE")
       ->take_all()
       ->allow_extra_args(false);
@@ -25,6 +26,8 @@ std::vector<std::string> overrides_of(const ConfigArgs& args) {
   return out;
 }
 
-LoadResult load_config(const ConfigArgs& args) { return load_config(args.path, overrides_of(args)); }
+LoadResult load_config(const ConfigArgs& args) {
+  return load_config(args.path, overrides_of(args));
+}
 
 }  // namespace uavtrack::config

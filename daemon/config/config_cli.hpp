@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "daemon_config.hpp"
+#include "logging.hpp"
 
 namespace uavtrack::config {
 

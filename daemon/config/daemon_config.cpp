@@ -3,8 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -76,7 +78,9 @@ bool read_int(const Node& n, long long& out) {
   return used == s.size();
 }
 
-bool read_bool(const Node& n, bool& out) { return n.IsScalar() && YAML::convert<bool>::decode(n, out); }
+bool read_bool(const Node& n, bool& out) {
+  return n.IsScalar() && YAML::convert<bool>::decode(n, out);
+}
 
 bool read_vec3(const Node& n, Eigen::Vector3d& out) {
   if (!n.IsSequence() || n.size() != 3) return false;
@@ -235,10 +239,13 @@ Field optional_vec3(std::string key, Get get, std::string unit) {
             get(c) = v;
             return true;
           },
-          [get](const DaemonConfig& c) { return get(c) ? vec3_node(*get(c)) : Node(YAML::NodeType::Null); }};
+          [get](const DaemonConfig& c) {
+            return get(c) ? vec3_node(*get(c)) : Node(YAML::NodeType::Null);
+          }};
 }
 
-#define UT_FIELD(path) [](auto& c) -> auto& { return c.path; }
+#define UT_FIELD(path) \
+  [](auto& c) -> auto& { return c.path; }
 
 std::vector<Field> make_schema() {
   using core::Decay;
@@ -268,29 +275,29 @@ std::vector<Field> make_schema() {
   f.push_back(integer("device.cmd_port", UT_FIELD(device.cmd_port), 0, 65535));
   f.push_back(integer("device.data_port", UT_FIELD(device.data_port), 0, 65535));
   f.push_back(boolean("device.imu", UT_FIELD(device.imu)));
-  f.push_back(integer("device.receive_buffer_bytes", UT_FIELD(device.receive_buffer_bytes),
-                      kIntMin, kIntMax));
+  f.push_back(integer("device.receive_buffer_bytes", UT_FIELD(device.receive_buffer_bytes), kIntMin,
+                      kIntMax));
   f.push_back(number("device.heartbeat_timeout_s", UT_FIELD(device.heartbeat_timeout_s)));
   f.push_back(number("device.data_timeout_s", UT_FIELD(device.data_timeout_s)));
   // scan
-  f.push_back({"scan.period_s", "a number",
-               [](const Node& n, DaemonConfig& c) {
-                 double v = 0.0;
-                 if (!read_double(n, v)) return false;
-                 // Out-of-range values are kept recognisable for validate().
-                 c.scan.period_ns = std::isfinite(v) && std::abs(v) < 1e6
-                                        ? static_cast<core::TimeNs>(std::llround(v * 1e9))
-                                        : -1;
-                 return true;
-               },
-               [](const DaemonConfig& c) {
-                 return Node(static_cast<double>(c.scan.period_ns) * 1e-9);
-               }});
+  f.push_back(
+      {"scan.period_s", "a number",
+       [](const Node& n, DaemonConfig& c) {
+         double v = 0.0;
+         if (!read_double(n, v)) return false;
+         // Out-of-range values are kept recognisable for validate().
+         c.scan.period_ns = std::isfinite(v) && std::abs(v) < 1e6
+                                ? static_cast<core::TimeNs>(std::llround(v * 1e9))
+                                : -1;
+         return true;
+       },
+       [](const DaemonConfig& c) { return Node(static_cast<double>(c.scan.period_ns) * 1e-9); }});
   f.push_back(integer("scan.max_gap_scans", UT_FIELD(scan.max_gap_scans), kIntMin, kIntMax));
   f.push_back(integer("pipeline.ring_blocks", UT_FIELD(ring_blocks), 0, kIntMax));
   // tracker
-  f.push_back(choice<MotionModel>("tracker.model", UT_FIELD(tracker.model),
-                                  {{"ekf_ctrv", MotionModel::ekf_ctrv}, {"kf_cv", MotionModel::kf_cv}}));
+  f.push_back(
+      choice<MotionModel>("tracker.model", UT_FIELD(tracker.model),
+                          {{"ekf_ctrv", MotionModel::ekf_ctrv}, {"kf_cv", MotionModel::kf_cv}}));
   f.push_back(choice<Estimators>("tracker.estimators", UT_FIELD(tracker.estimators),
                                  {{"both", Estimators::both},
                                   {"ast_only", Estimators::ast_only},
@@ -307,23 +314,24 @@ std::vector<Field> make_schema() {
   f.push_back(integer("tracker.ast.max_scans", UT_FIELD(tracker.ast.max_scans), kIntMin, kIntMax));
   f.push_back(integer("tracker.adt.min_scans", UT_FIELD(tracker.adt.min_scans), kIntMin, kIntMax));
   f.push_back(integer("tracker.adt.max_scans", UT_FIELD(tracker.adt.max_scans), kIntMin, kIntMax));
-  f.push_back(integer("tracker.window_capacity", UT_FIELD(tracker.window_capacity), kIntMin, kIntMax));
+  f.push_back(
+      integer("tracker.window_capacity", UT_FIELD(tracker.window_capacity), kIntMin, kIntMax));
   f.push_back(number("tracker.search_radius_m", UT_FIELD(tracker.search_radius_m)));
   f.push_back(number("tracker.search_sigma", UT_FIELD(tracker.search_sigma)));
   f.push_back(number("tracker.max_search_radius_m", UT_FIELD(tracker.max_search_radius_m)));
-  f.push_back(boolean("tracker.motion_compensated_search",
-                      UT_FIELD(tracker.motion_compensated_search)));
+  f.push_back(
+      boolean("tracker.motion_compensated_search", UT_FIELD(tracker.motion_compensated_search)));
   f.push_back(boolean("tracker.lag_compensation", UT_FIELD(tracker.lag_compensation)));
   f.push_back(integer("tracker.min_points", UT_FIELD(tracker.min_points), kIntMin, kIntMax));
   f.push_back(number("tracker.gate_probability", UT_FIELD(tracker.gate_probability)));
   f.push_back(number("tracker.lost_after_s", UT_FIELD(tracker.lost_after_s)));
   f.push_back(number("tracker.cell_size_m", UT_FIELD(tracker.cell_size_m)));
-  f.push_back(integer("tracker.bootstrap_scans", UT_FIELD(tracker.bootstrap_scans), kIntMin, kIntMax));
+  f.push_back(
+      integer("tracker.bootstrap_scans", UT_FIELD(tracker.bootstrap_scans), kIntMin, kIntMax));
   f.push_back(number("tracker.index_radius_m", UT_FIELD(tracker.index_radius_m)));
-  f.push_back(choice<Decay>("tracker.weighting.decay", UT_FIELD(tracker.weighting.decay),
-                            {{"exponential", Decay::exponential},
-                             {"linear", Decay::linear},
-                             {"none", Decay::none}}));
+  f.push_back(choice<Decay>(
+      "tracker.weighting.decay", UT_FIELD(tracker.weighting.decay),
+      {{"exponential", Decay::exponential}, {"linear", Decay::linear}, {"none", Decay::none}}));
   f.push_back(number("tracker.weighting.gamma_per_s", UT_FIELD(tracker.weighting.gamma_per_s)));
   f.push_back(choice<NoiseModel>("tracker.noise.model", UT_FIELD(tracker.noise.model),
                                  {{"spread", NoiseModel::spread}, {"fixed", NoiseModel::fixed}}));
@@ -333,19 +341,22 @@ std::vector<Field> make_schema() {
   f.push_back(number("tracker.noise.prior_points", UT_FIELD(tracker.noise.prior_points)));
   f.push_back(number("tracker.process_noise.accel", UT_FIELD(tracker.process.accel)));
   f.push_back(number("tracker.process_noise.yaw_accel", UT_FIELD(tracker.process.yaw_accel)));
-  f.push_back(number("tracker.process_noise.vertical_accel",
-                     UT_FIELD(tracker.process.vertical_accel)));
+  f.push_back(
+      number("tracker.process_noise.vertical_accel", UT_FIELD(tracker.process.vertical_accel)));
   f.push_back(number("tracker.initial.position_m", UT_FIELD(tracker.initial.position_m)));
   f.push_back(number("tracker.initial.velocity_mps", UT_FIELD(tracker.initial.velocity_mps)));
   f.push_back(number("tracker.initial.yaw_rad", UT_FIELD(tracker.initial.yaw_rad)));
   f.push_back(number("tracker.initial.yaw_rate_radps", UT_FIELD(tracker.initial.yaw_rate_radps)));
-  f.push_back(number("tracker.window_policy.points_at_4m",
-                     UT_FIELD(tracker.window_policy.points_at_4m)));
-  f.push_back(number("tracker.window_policy.min_points", UT_FIELD(tracker.window_policy.min_points)));
-  f.push_back(number("tracker.window_policy.uav_size_m", UT_FIELD(tracker.window_policy.uav_size_m)));
+  f.push_back(
+      number("tracker.window_policy.points_at_4m", UT_FIELD(tracker.window_policy.points_at_4m)));
+  f.push_back(
+      number("tracker.window_policy.min_points", UT_FIELD(tracker.window_policy.min_points)));
+  f.push_back(
+      number("tracker.window_policy.uav_size_m", UT_FIELD(tracker.window_policy.uav_size_m)));
   f.push_back(number("tracker.window_policy.max_blur_fraction",
                      UT_FIELD(tracker.window_policy.max_blur_fraction)));
-  f.push_back(boolean("tracker.window_policy.speed_term", UT_FIELD(tracker.window_policy.speed_term)));
+  f.push_back(
+      boolean("tracker.window_policy.speed_term", UT_FIELD(tracker.window_policy.speed_term)));
   // track
   f.push_back(choice<InitMode>("track.init_mode", UT_FIELD(track.init_mode),
                                {{"command", InitMode::command},
@@ -363,12 +374,15 @@ std::vector<Field> make_schema() {
     });
   };
   const std::string channel_form = "a channel name (1 to 63 of A-Z a-z 0-9 _ - . /)";
-  f.push_back(text("lcm.url", UT_FIELD(lcm.url), "an LCM URL such as udpm://239.255.76.67:7667?ttl=0",
-                   false, [](const std::string& s) { return s.find("://") != std::string::npos; }));
-  f.push_back(text("lcm.state_channel", UT_FIELD(lcm.state_channel), channel_form, false, channel_ok));
-  f.push_back(text("lcm.status_channel", UT_FIELD(lcm.status_channel), channel_form, false, channel_ok));
-  f.push_back(text("lcm.command_channel", UT_FIELD(lcm.command_channel), channel_form, false,
-                   channel_ok));
+  f.push_back(text("lcm.url", UT_FIELD(lcm.url),
+                   "an LCM URL such as udpm://239.255.76.67:7667?ttl=0", false,
+                   [](const std::string& s) { return s.find("://") != std::string::npos; }));
+  f.push_back(
+      text("lcm.state_channel", UT_FIELD(lcm.state_channel), channel_form, false, channel_ok));
+  f.push_back(
+      text("lcm.status_channel", UT_FIELD(lcm.status_channel), channel_form, false, channel_ok));
+  f.push_back(
+      text("lcm.command_channel", UT_FIELD(lcm.command_channel), channel_form, false, channel_ok));
   f.push_back(number("lcm.status_period_s", UT_FIELD(lcm.status_period_s)));
   // log
   f.push_back(choice<std::string>("log.level", UT_FIELD(log_level),
@@ -398,7 +412,8 @@ const Field* find_field(const std::string& key) {
 
 bool is_section(const std::string& key) {
   for (const auto& f : schema()) {
-    if (f.key.size() > key.size() && f.key.compare(0, key.size(), key) == 0 && f.key[key.size()] == '.')
+    if (f.key.size() > key.size() && f.key.compare(0, key.size(), key) == 0 &&
+        f.key[key.size()] == '.')
       return true;
   }
   return false;
@@ -455,18 +470,25 @@ struct Reader {
       origins[key] = origin_of(source, key_node, from_file);
       if (value.IsNull()) return;  // an empty section keeps its defaults
       if (!value.IsMap()) {
-        error(origin_of(source, value, from_file), key,
-              "a mapping of " + children_of(key), shown(value));
+        error(origin_of(source, value, from_file), key, "a mapping of " + children_of(key),
+              shown(value));
         return;
       }
       read_map(value, key, source, from_file);
       return;
     }
-    const std::size_t dot = key.rfind('.');
-    const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+    // The deepest section the key names, and the first part of the key below it that is unknown.
+    std::string parent = key;
+    do {
+      const std::size_t dot = parent.rfind('.');
+      parent = dot == std::string::npos ? "" : parent.substr(0, dot);
+    } while (!parent.empty() && !is_section(parent));
+    std::string unknown = key.substr(parent.empty() ? 0 : parent.size() + 1);
+    unknown = unknown.substr(0, unknown.find('.'));
     error(origin_of(source, key_node, from_file), key,
-          "a known key (" + (parent.empty() ? "sections: " : parent + ": ") + children_of(parent) + ")",
-          "unknown key '" + key.substr(dot == std::string::npos ? 0 : dot + 1) + "'");
+          "a known key (" + (parent.empty() ? "sections: " : parent + ": ") + children_of(parent) +
+              ")",
+          "unknown key '" + unknown + "'");
   }
 
   void read_map(const Node& map, const std::string& prefix, const std::string& source,
@@ -480,7 +502,8 @@ struct Reader {
       }
       const std::string key = prefix.empty() ? k.Scalar() : prefix + "." + k.Scalar();
       if (!seen.insert(k.Scalar()).second) {
-        error(origin_of(source, k, from_file), key, "each key once", "a second '" + k.Scalar() + "'");
+        error(origin_of(source, k, from_file), key, "each key once",
+              "a second '" + k.Scalar() + "'");
         continue;
       }
       read_entry(key, k, kv.second, source, from_file);
@@ -543,10 +566,11 @@ struct Reader {
 
 LoadResult finish(Reader& r, const std::string& source) {
   if (r.errors.empty()) r.check(source);
-  std::stable_sort(r.errors.begin(), r.errors.end(), [](const ConfigIssue& a, const ConfigIssue& b) {
-    if (a.origin.source != b.origin.source) return false;
-    return a.origin.line < b.origin.line;
-  });
+  std::stable_sort(r.errors.begin(), r.errors.end(),
+                   [](const ConfigIssue& a, const ConfigIssue& b) {
+                     if (a.origin.source != b.origin.source) return false;
+                     return a.origin.line < b.origin.line;
+                   });
   LoadResult out;
   out.errors = std::move(r.errors);
   if (out.errors.empty()) out.config = std::move(r.config);
@@ -647,8 +671,13 @@ LoadResult parse_config(const std::string& yaml_text, const std::string& source,
 LoadResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
+    const int err = errno;
     LoadResult out;
-    out.errors.push_back({{path, 0, 0}, "", "a readable YAML file", "it cannot be opened"});
+    out.errors.push_back(
+        {{path, 0, 0},
+         "",
+         "a readable YAML file",
+         std::string("a file that cannot be opened (") + std::strerror(err) + ")"});
     return out;
   }
   std::ostringstream text;
@@ -669,7 +698,8 @@ std::string to_yaml(const DaemonConfig& c) {
     Node n;
     n.reset(root);
     std::string rest = f.key;
-    for (std::size_t dot; (dot = rest.find('.')) != std::string::npos; rest = rest.substr(dot + 1)) {
+    for (std::size_t dot; (dot = rest.find('.')) != std::string::npos;
+         rest = rest.substr(dot + 1)) {
       Node child = n[rest.substr(0, dot)];
       n.reset(child);
     }

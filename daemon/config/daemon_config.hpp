@@ -22,8 +22,8 @@ struct DeviceSettings {
   std::uint16_t broadcast_port = 55000;
   std::string host_bind = "0.0.0.0";  // command and data sockets
   std::uint16_t cmd_port = 55501;
-  std::uint16_t data_port = 56001;   // point packets; IMU packets share it
-  bool imu = true;                   // ask the device for IMU packets
+  std::uint16_t data_port = 56001;  // point packets; IMU packets share it
+  bool imu = true;                  // ask the device for IMU packets
   int receive_buffer_bytes = 8 * 1024 * 1024;
   double heartbeat_timeout_s = 3.0;  // no heartbeat answer this long: device lost
   double data_timeout_s = 1.0;       // streaming and no data this long: device lost
@@ -67,17 +67,17 @@ struct Origin {
 
 struct ConfigIssue {
   Origin origin;
-  std::string key;       // dotted, e.g. "tracker.ast.max_scans"
-  std::string expected;  // e.g. "an integer in [1, 50]"
-  std::string got;       // the offending text ("" when none, e.g. a missing key)
+  std::string key;              // dotted, e.g. "tracker.ast.max_scans"
+  std::string expected;         // e.g. "an integer in [1, 50]"
+  std::string got;              // the offending text ("" when none, e.g. a missing key)
   std::string message() const;  // "FILE:LINE:COL: KEY: expected FORM, got VALUE"
 };
 
 struct LoadResult {
-  DaemonConfig config;               // valid only when ok()
+  DaemonConfig config;  // valid only when ok()
   std::vector<ConfigIssue> errors;
   bool ok() const { return errors.empty(); }
-  std::string describe() const;      // the messages, one per line
+  std::string describe() const;  // the messages, one per line
 };
 
 // Reads and checks the file; then applies overrides ("key=value", the value in YAML: a number,

@@ -35,7 +35,8 @@ namespace {
 // "<N>" with N the syslog priority of the level: journald reads it from the start of a line.
 class SyslogPriority final : public spdlog::custom_flag_formatter {
  public:
-  void format(const spdlog::details::log_msg& msg, const std::tm&, spdlog::memory_buf_t& dest) override {
+  void format(const spdlog::details::log_msg& msg, const std::tm&,
+              spdlog::memory_buf_t& dest) override {
     int priority = 6;  // info
     switch (msg.level) {
       case spdlog::level::trace:
@@ -73,7 +74,8 @@ bool setup_logging(std::string_view level, bool tty) {
   std::shared_ptr<spdlog::logger> logger;
   if (tty) {
     logger = std::make_shared<spdlog::logger>(
-        "uavtrack", std::make_shared<spdlog::sinks::stderr_color_sink_mt>(spdlog::color_mode::always));
+        "uavtrack",
+        std::make_shared<spdlog::sinks::stderr_color_sink_mt>(spdlog::color_mode::always));
     logger->set_pattern("%H:%M:%S.%e %^%l%$ %v");
   } else {
     // Plain lines: journald stamps them. Under journald (JOURNAL_STREAM set) each line starts
@@ -94,6 +96,8 @@ bool setup_logging(std::string_view level, bool tty) {
   return true;
 }
 
-bool setup_logging(std::string_view level) { return setup_logging(level, isatty(STDERR_FILENO) == 1); }
+bool setup_logging(std::string_view level) {
+  return setup_logging(level, isatty(STDERR_FILENO) == 1);
+}
 
 }  // namespace uavtrack::config

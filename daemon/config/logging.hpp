@@ -3,10 +3,10 @@
 // (journald adds the time and takes the priority from the level), coloured with the time when
 // on one.
 
+#include <spdlog/common.h>
+
 #include <optional>
 #include <string_view>
-
-#include <spdlog/common.h>
 
 namespace uavtrack::config {
 

@@ -1,4 +1,5 @@
 # LCM: the state, status and command messages of the daemon, their publishers and the listener.
+find_package(Threads REQUIRED)
 add_library(uavtrack_lcm STATIC
   command_parser.cpp
   lcm_command_listener.cpp

@@ -54,7 +54,8 @@ ParsedCommand parse_command(const uavtrack::track_command_t& m, const CommandLim
   switch (m.kind) {
     case uavtrack::track_command_t::KIND_START: {
       std::string why = check_vector(m.position, limits.max_abs_position_m, "position", "m");
-      if (why.empty()) why = check_vector(m.velocity, limits.max_abs_velocity_mps, "velocity", "m/s");
+      if (why.empty())
+        why = check_vector(m.velocity, limits.max_abs_velocity_mps, "velocity", "m/s");
       if (!why.empty()) return refuse("start refused: " + why);
       c.kind = Command::Kind::start;
       c.position = {m.position[0], m.position[1], m.position[2]};
@@ -97,9 +98,10 @@ std::string describe(const Command& c) {
   char buf[200];
   switch (c.kind) {
     case Command::Kind::start:
-      std::snprintf(buf, sizeof buf, "start at (%.2f, %.2f, %.2f) m, velocity (%.2f, %.2f, %.2f) m/s",
-                    c.position.x(), c.position.y(), c.position.z(), c.velocity.x(),
-                    c.velocity.y(), c.velocity.z());
+      std::snprintf(buf, sizeof buf,
+                    "start at (%.2f, %.2f, %.2f) m, velocity (%.2f, %.2f, %.2f) m/s",
+                    c.position.x(), c.position.y(), c.position.z(), c.velocity.x(), c.velocity.y(),
+                    c.velocity.z());
       break;
     case Command::Kind::reset:
       std::snprintf(buf, sizeof buf, "reset");

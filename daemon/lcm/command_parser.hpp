@@ -2,11 +2,10 @@
 // Checks a track_command_t field by field: a command is either valid as a whole or refused with
 // the reason, and a refused command changes nothing.
 
-#include <uavtrack/track_command_t.hpp>
-
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <uavtrack/track_command_t.hpp>
 
 #include "status_message.hpp"
 

@@ -59,7 +59,8 @@ CommandCounters LcmCommandListener::counters() const {
   return counters_;
 }
 
-void LcmCommandListener::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& /*channel*/) {
+void LcmCommandListener::on_message(const lcm::ReceiveBuffer* rbuf,
+                                    const std::string& /*channel*/) {
   uavtrack::track_command_t m;
   ParsedCommand parsed;
   std::string seen;
@@ -69,7 +70,8 @@ void LcmCommandListener::on_message(const lcm::ReceiveBuffer* rbuf, const std::s
     seen = "undecodable message";
   } else {
     parsed = parse_command(m, limits_);
-    seen = parsed.ok() ? describe(*parsed.command) : "kind " + std::to_string(m.kind) + " (refused)";
+    seen =
+        parsed.ok() ? describe(*parsed.command) : "kind " + std::to_string(m.kind) + " (refused)";
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -2,11 +2,10 @@
 // Receives track_command_t on its own thread, checks each one (parse_command) and hands the
 // accepted ones to a callback; refused and undecodable ones are counted, with the last reason.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <mutex>
 #include <string>
 #include <thread>

@@ -15,7 +15,8 @@ LcmStatePublisher::LcmStatePublisher(lcm::LCM& lcm, std::string channel)
 void LcmStatePublisher::on_state(const pipeline::PublishedState& s) {
   fill_state_message(s, message_);
   const int size = message_.getEncodedSize();
-  if (static_cast<std::size_t>(size) > buffer_.size()) buffer_.resize(static_cast<std::size_t>(size));
+  if (static_cast<std::size_t>(size) > buffer_.size())
+    buffer_.resize(static_cast<std::size_t>(size));
   const int n = message_.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
   if (n < 0 || lcm_.publish(channel_, buffer_.data(), static_cast<unsigned int>(n)) != 0) {
     failures_.fetch_add(1, std::memory_order_relaxed);

@@ -1,13 +1,12 @@
 #pragma once
 // Publishing the state (every scan, on the tracker thread) and the status (1 Hz) over LCM.
 
-#include <lcm/lcm-cpp.hpp>
-#include <uavtrack/track_state_t.hpp>
-#include <uavtrack/tracker_status_t.hpp>
-
 #include <atomic>
 #include <cstdint>
+#include <lcm/lcm-cpp.hpp>
 #include <string>
+#include <uavtrack/track_state_t.hpp>
+#include <uavtrack/tracker_status_t.hpp>
 #include <vector>
 
 #include "state_sink.hpp"

@@ -58,8 +58,7 @@ void fill_from_pipeline(const pipeline::PipelineCounters& c, std::size_t ring_ca
   for (std::size_t i = 0; i < c.decoder.rejected_by_reason.size(); ++i) {
     const std::uint64_t n = c.decoder.rejected_by_reason[i];
     if (n == 0) continue;
-    s.rejects.push_back(
-        {std::string(driver::to_string(static_cast<driver::DecodeError>(i))), n});
+    s.rejects.push_back({std::string(driver::to_string(static_cast<driver::DecodeError>(i))), n});
   }
   const std::uint64_t named = [&] {
     std::uint64_t sum = 0;
@@ -78,12 +77,13 @@ void fill_from_pipeline(const pipeline::PipelineCounters& c, std::size_t ring_ca
   if (c.decoder.packets > 0) s.timestamp_type = c.decoder.last_timestamp_type;
 }
 
-RateMeter::Rates RateMeter::update(std::int64_t now_ns, std::uint64_t packets,
-                                   std::uint64_t scans, std::int64_t cpu_ns) {
+RateMeter::Rates RateMeter::update(std::int64_t now_ns, std::uint64_t packets, std::uint64_t scans,
+                                   std::int64_t cpu_ns) {
   Rates r;
   if (started_ && now_ns > last_ns_) {
     const double dt = static_cast<double>(now_ns - last_ns_) * 1e-9;
-    if (packets >= last_packets_) r.packets_per_s = static_cast<double>(packets - last_packets_) / dt;
+    if (packets >= last_packets_)
+      r.packets_per_s = static_cast<double>(packets - last_packets_) / dt;
     if (scans >= last_scans_) r.scans_per_s = static_cast<double>(scans - last_scans_) / dt;
     if (cpu_ns >= last_cpu_ns_) {
       r.cpu_percent = 100.0 * static_cast<double>(cpu_ns - last_cpu_ns_) * 1e-9 / dt;
@@ -126,9 +126,8 @@ void fill_status_message(const StatusSnapshot& s, std::int64_t sequence,
   out.ptp_status = bits.ptp_status;
   out.time_sync_status = static_cast<std::int8_t>(bits.time_sync_status);
   out.system_status = static_cast<std::int8_t>(bits.system_status);
-  out.timestamp_type =
-      static_cast<std::int8_t>(s.timestamp_type < -1 || s.timestamp_type > 127 ? -1
-                                                                               : s.timestamp_type);
+  out.timestamp_type = static_cast<std::int8_t>(
+      s.timestamp_type < -1 || s.timestamp_type > 127 ? -1 : s.timestamp_type);
 
   out.packet_rate_hz = s.packet_rate_hz;
   out.point_rate_hz = s.point_rate_hz;

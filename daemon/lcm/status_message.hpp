@@ -2,10 +2,9 @@
 // The daemon's 1 Hz health report as the LCM message tracker_status_t, from a plain snapshot that
 // the daemon fills from the pipeline's counters, the device session and the command listener.
 
-#include <uavtrack/tracker_status_t.hpp>
-
 #include <cstdint>
 #include <string>
+#include <uavtrack/tracker_status_t.hpp>
 #include <vector>
 
 #include "tracking_pipeline.hpp"

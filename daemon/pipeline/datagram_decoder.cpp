@@ -1,5 +1,9 @@
 #include "datagram_decoder.hpp"
 
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
 #include "uavtrack/driver/data_packet.hpp"
 
 namespace uavtrack::pipeline {
@@ -29,15 +33,19 @@ bool DatagramDecoder::decode(std::span<const std::uint8_t> payload, PointBlock& 
   const std::int64_t interval = layout.record_interval_ns * static_cast<std::int64_t>(layout.records_per_packet);
   const std::int64_t t = packet->time_ns;
   if (have_last_ && interval == last_interval_ns_ && interval > 0) {
-    const std::int64_t late = t - expected_next_ns_;
-    if (late * 10 > interval * 8) {  // more than 1.8 packet intervals from the previous one
+    // In double: a device's clock may jump anywhere in int64 (reboot, new time source).
+    const double late = static_cast<double>(t) - static_cast<double>(expected_next_ns_);
+    if (late > 0.8 * static_cast<double>(interval)) {  // over 1.8 packet intervals apart
       ++counters_.gaps;
-      counters_.lost_packets_estimate += static_cast<std::uint64_t>((late + interval / 2) / interval);
+      const double lost = std::min(1e12, std::round(late / static_cast<double>(interval)));
+      counters_.lost_packets_estimate += static_cast<std::uint64_t>(lost);
     }
   }
   have_last_ = true;
   last_interval_ns_ = interval;
-  expected_next_ns_ = t + static_cast<std::int64_t>(packet->record_count) * layout.record_interval_ns;
+  // Saturating: the next packet is expected one packet later, unless that is past int64.
+  const std::int64_t span = static_cast<std::int64_t>(packet->record_count) * layout.record_interval_ns;
+  expected_next_ns_ = t > INT64_MAX - span ? INT64_MAX : t + span;
   return true;
 }
 

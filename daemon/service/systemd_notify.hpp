@@ -20,11 +20,11 @@ class SystemdNotifier {
   // The watchdog period systemd expects pings within (WatchdogSec); zero when none.
   std::chrono::microseconds watchdog_interval() const { return watchdog_; }
 
-  bool ready();                         // READY=1
-  bool status(std::string_view text);   // STATUS=text (one line; newlines become spaces)
+  bool ready();                        // READY=1
+  bool status(std::string_view text);  // STATUS=text (one line; newlines become spaces)
   bool ready_with_status(std::string_view text);
-  bool watchdog();                      // WATCHDOG=1
-  bool stopping();                      // STOPPING=1
+  bool watchdog();  // WATCHDOG=1
+  bool stopping();  // STOPPING=1
 
   // Sends WATCHDOG=1 when half the watchdog interval has passed since the last ping sent
   // through this call; cheap enough to call every scan. now: monotonic time. Thread-safe.

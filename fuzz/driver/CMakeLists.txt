@@ -7,8 +7,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-                -fno-omit-frame-pointer)
 
 # The codec again, instrumented for coverage and the sanitizers.
 get_target_property(_codec_sources uavtrack_driver_codec SOURCES)

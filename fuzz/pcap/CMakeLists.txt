@@ -4,8 +4,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-                -fno-omit-frame-pointer)
 get_target_property(_pcap_sources uavtrack_pcap SOURCES)
 get_target_property(_pcap_dir uavtrack_pcap SOURCE_DIR)
 list(TRANSFORM _pcap_sources PREPEND "${_pcap_dir}/")

@@ -1,6 +1,7 @@
 #include "uavtrack/core/scan_assembler.hpp"
 
 #include <catch2/catch.hpp>
+#include <limits>
 #include <vector>
 
 using namespace uavtrack::core;
@@ -99,4 +100,16 @@ TEST_CASE("scan assembler configuration is validated by name") {
   const ConfigErrors e = validate(c);
   REQUIRE(e.size() == 1);
   CHECK(e[0].parameter == "scan.period_ns");
+}
+
+TEST_CASE("points stamped beyond 2^62 ns are dropped as late, not wrapped") {
+  ScanAssembler a;
+  Collector out;
+  const std::vector<Point> pts = {at(5 * kMs), at(std::numeric_limits<TimeNs>::max()),
+                                  at(std::numeric_limits<TimeNs>::min()), at(6 * kMs)};
+  a.add(pts, out);
+  CHECK(a.counters().late_points == 2);
+  a.flush(out);
+  REQUIRE(out.scans.size() == 1);
+  CHECK(out.scans[0].point_times.size() == 2);
 }

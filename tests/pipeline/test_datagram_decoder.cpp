@@ -70,3 +70,12 @@ TEST_CASE("a jump in sensor time is a gap, with the number of packets it lost") 
   CHECK(d.counters().gaps == 1);
   CHECK(d.counters().lost_packets_estimate == 3);
 }
+
+TEST_CASE("a clock jump across the int64 range is one gap, without overflow") {
+  pipeline::DatagramDecoder d;
+  pipeline::PointBlock b;
+  REQUIRE(d.decode(packet(1), b));
+  REQUIRE(d.decode(packet(9'000'000'000'000'000'000LL), b));
+  CHECK(d.counters().gaps == 1);
+  CHECK(d.counters().lost_packets_estimate > 0);
+}

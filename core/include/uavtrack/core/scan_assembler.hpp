@@ -21,7 +21,7 @@ ConfigErrors validate(const ScanAssemblerConfig& c);
 struct ScanAssemblerCounters {
   std::uint64_t scans = 0;        // emitted, empty ones included
   std::uint64_t empty_scans = 0;  // emitted to fill a silence
-  std::uint64_t late_points = 0;  // older than the open scan: dropped
+  std::uint64_t late_points = 0;  // older than the open scan, or beyond +-2^62 ns: dropped
   std::uint64_t jumps = 0;        // the clock moved back, or forward by more than max_gap_scans
 };
 
@@ -71,9 +71,15 @@ void ScanAssembler::close_until(TimeNs t, Emit&& emit) {
 
 template <typename Emit>
 void ScanAssembler::add(std::span<const Point> points, Emit&& emit) {
+  constexpr TimeNs kMaxTime = TimeNs{1} << 62;  // 146 years: room for the arithmetic below
   std::size_t i = 0;
   while (i < points.size()) {
     const Point& p = points[i];
+    if (p.t_ns > kMaxTime || p.t_ns < -kMaxTime) {
+      ++counters_.late_points;
+      ++i;
+      continue;
+    }
     if (!has_open_) {
       has_open_ = true;
       open_start_ = period_start(p.t_ns);

@@ -1,0 +1,255 @@
+#include "run_command.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+
+#include "config_cli.hpp"
+#include "lcm_command_listener.hpp"
+#include "lcm_publishers.hpp"
+#include "live_ingest.hpp"
+#include "systemd_notify.hpp"
+
+namespace uavtrack::run {
+
+namespace {
+
+// The tracker thread's heartbeat for systemd's watchdog, and the latest track status.
+class TrackerHeartbeat final : public pipeline::StateSink {
+ public:
+  explicit TrackerHeartbeat(service::SystemdNotifier& n) : notifier_(n) {}
+  void on_state(const pipeline::PublishedState& s) override {
+    notifier_.watchdog_if_due(std::chrono::steady_clock::now());
+    status_.store(s.state.status, std::memory_order_relaxed);
+  }
+  core::TrackStatus status() const { return status_.load(std::memory_order_relaxed); }
+
+ private:
+  service::SystemdNotifier& notifier_;
+  std::atomic<core::TrackStatus> status_{core::TrackStatus::waiting};
+};
+
+driver::DeviceSessionConfig session_config(const config::DeviceSettings& d) {
+  driver::DeviceSessionConfig c;
+  c.session.broadcast_code = d.broadcast_code;
+  if (!d.device_ip.empty()) c.session.device_ip = driver::parse_ipv4(d.device_ip);
+  if (!d.host_ip.empty()) c.session.host_ip = driver::parse_ipv4(d.host_ip);
+  c.session.imu = d.imu;
+  c.session.heartbeat_timeout = driver::Millis(static_cast<long long>(d.heartbeat_timeout_s * 1e3));
+  c.session.data_timeout = driver::Millis(static_cast<long long>(d.data_timeout_s * 1e3));
+  c.broadcast_bind = d.broadcast_bind;
+  c.broadcast_port = d.broadcast_port;
+  c.host_bind = d.host_bind;
+  c.cmd_port = d.cmd_port;
+  c.data_port = d.data_port;
+  c.receive_buffer_bytes = d.receive_buffer_bytes;
+  return c;
+}
+
+lcm_io::InitMode to_lcm(config::InitMode m) {
+  switch (m) {
+    case config::InitMode::position:
+      return lcm_io::InitMode::position;
+    case config::InitMode::detect:
+      return lcm_io::InitMode::detect;
+    case config::InitMode::command:
+      break;
+  }
+  return lcm_io::InitMode::command;
+}
+
+std::string describe_device(const driver::SessionSnapshot& s) {
+  switch (s.state) {
+    case driver::SessionState::searching:
+      return "waiting for the LiDAR (listening for its broadcast)";
+    case driver::SessionState::connecting:
+      return "connecting to the LiDAR";
+    case driver::SessionState::streaming:
+      return "tracking: LiDAR streaming";
+    case driver::SessionState::lost:
+      return "LiDAR lost: waiting for it to come back";
+  }
+  return "";
+}
+
+int run(const config::ConfigArgs& args) {
+  if (args.check_only) return config::check_config(args.path, config::overrides_of(args));
+  const config::LoadResult loaded = config::load_config(args);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "uavtrack run: %s\n", loaded.describe().c_str());
+    return 1;
+  }
+  const config::DaemonConfig& cfg = loaded.config;
+  if (args.print) {
+    std::fputs(config::to_yaml(cfg).c_str(), stdout);
+    return 0;
+  }
+  config::setup_logging(cfg.log_level);
+
+  // Signals are taken by this thread alone (sigwait), so every other thread starts with them
+  // blocked.
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, s);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  lcm::LCM lcm(cfg.lcm.url);
+  if (!lcm.good()) {
+    spdlog::critical("LCM: cannot open {} (for udpm, the host needs a multicast route)", cfg.lcm.url);
+    return 1;
+  }
+  service::SystemdNotifier notifier;
+  TrackerHeartbeat heartbeat(notifier);
+  lcm_io::LcmStatePublisher state_publisher(lcm, cfg.lcm.state_channel);
+  lcm_io::LcmStatusPublisher status_publisher(lcm, cfg.lcm.status_channel);
+
+  pipeline::PipelineConfig pc;
+  pc.tracker = config::tracker_config(cfg);
+  pc.scan = cfg.scan;
+  pc.ring_blocks = cfg.ring_blocks;
+  pc.wait_when_full = false;  // live: a full ring drops and counts, never blocks the socket
+  pipeline::TrackingPipeline pipe(pc, {&state_publisher, &heartbeat});
+
+  std::mutex mode_mutex;
+  lcm_io::InitMode init_mode = to_lcm(cfg.track.init_mode);
+  if (cfg.track.init_mode == config::InitMode::position && cfg.track.start_position)
+    pipe.command_start(*cfg.track.start_position, cfg.track.start_velocity);
+
+  lcm_io::CommandLimits limits;
+  limits.max_abs_position_m = cfg.track.max_abs_position_m;
+  limits.max_abs_velocity_mps = cfg.track.max_abs_velocity_mps;
+  lcm::LCM command_lcm(cfg.lcm.url);  // its own instance: handled by the listener's thread only
+  lcm_io::LcmCommandListener listener(
+      command_lcm, cfg.lcm.command_channel, limits,
+      [&](const lcm_io::Command& c) {
+        switch (c.kind) {
+          case lcm_io::Command::Kind::start:
+            spdlog::info("command: start the track at ({:.2f}, {:.2f}, {:.2f})", c.position.x(),
+                         c.position.y(), c.position.z());
+            pipe.command_start(c.position, c.velocity);
+            break;
+          case lcm_io::Command::Kind::reset:
+            spdlog::info("command: reset the track");
+            pipe.command_reset();
+            break;
+          case lcm_io::Command::Kind::set_init_mode: {
+            const std::lock_guard lock(mode_mutex);
+            init_mode = c.init_mode;
+            spdlog::info("command: initialisation mode {}", lcm_io::to_string(c.init_mode));
+            break;
+          }
+        }
+      },
+      [](const std::string& reason) { spdlog::warn("command refused: {}", reason); });
+
+  std::unique_ptr<live::LiveIngest> ingest;
+  try {
+    ingest = std::make_unique<live::LiveIngest>(
+        session_config(cfg.device), &pipe, nullptr, [](const driver::SessionEvent& e) {
+          if (e.kind == driver::SessionEvent::Kind::lost) {
+            spdlog::warn("device: {}", e.text);
+          } else {
+            spdlog::info("device: {}", e.text);
+          }
+        });
+  } catch (const std::exception& e) {
+    spdlog::critical("device sockets: {}", e.what());
+    return 1;
+  }
+  pipe.start();
+  listener.start();
+  ingest->start();
+  notifier.ready_with_status(describe_device(ingest->snapshot()));
+  spdlog::info("up: data port {}, LCM {} (state {}, status {}, commands {})", ingest->data_port(),
+               cfg.lcm.url, cfg.lcm.state_channel, cfg.lcm.status_channel,
+               cfg.lcm.command_channel);
+
+  const auto started = std::chrono::steady_clock::now();
+  const auto period = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(cfg.lcm.status_period_s));
+  lcm_io::RateMeter meter;
+  std::string last_status_text;
+  int exit_code = 0;
+  for (auto next = started;;) {
+    next += period;
+    const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        next - std::chrono::steady_clock::now());
+    const timespec ts{static_cast<time_t>(std::max<std::int64_t>(0, wait.count()) / 1'000'000'000),
+                      static_cast<long>(std::max<std::int64_t>(0, wait.count()) % 1'000'000'000)};
+    const int sig = sigtimedwait(&signals, nullptr, &ts);
+    if (sig == SIGINT || sig == SIGTERM) {
+      spdlog::info("signal {}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
+      break;
+    }
+    if (sig == SIGHUP) {
+      spdlog::info("SIGHUP: the configuration is read at start; restart the service to reload it");
+      continue;
+    }
+    // The 1 Hz status.
+    const driver::SessionSnapshot session = ingest->snapshot();
+    const pipeline::PipelineCounters counters = pipe.counters();
+    const lcm_io::CommandCounters commands = listener.counters();
+    lcm_io::StatusSnapshot s;
+    const auto now = std::chrono::steady_clock::now();
+    s.wall_time_us = live::realtime_ns() / 1000;
+    s.uptime_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now - started).count();
+    lcm_io::fill_from_pipeline(counters, cfg.ring_blocks, s);
+    s.device_state = static_cast<lcm_io::DeviceState>(session.state);
+    if (session.device) {
+      s.broadcast_code = session.device->broadcast_code;
+      s.device_ip = driver::to_string(session.device->command_endpoint.ip);
+    }
+    s.status_word = session.status_word;
+    s.timestamp_type = session.timestamp_type ? static_cast<int>(*session.timestamp_type) : -1;
+    s.packet_rate_hz = session.stats.packet_rate_hz;
+    s.point_rate_hz = session.stats.point_rate_hz;
+    const auto rates = meter.update(s.uptime_ns, counters.decoder.packets, counters.scans.scans,
+                                    lcm_io::process_cpu_ns());
+    s.scan_rate_hz = rates.scans_per_s;
+    s.cpu_percent = rates.cpu_percent;
+    s.track_status = heartbeat.status();
+    {
+      const std::lock_guard lock(mode_mutex);
+      s.init_mode = init_mode;
+    }
+    s.commands_accepted = commands.accepted;
+    s.commands_refused = commands.refused;
+    s.last_command = commands.last_command;
+    s.last_refusal = commands.last_refusal;
+    if (!status_publisher.publish(s)) spdlog::warn("LCM: status not published");
+    // While no scan flows (no LiDAR) the tracker thread is idle: ping the watchdog from here
+    // only then, so that a stuck tracker with data still gets the service restarted.
+    if (session.state != driver::SessionState::streaming) notifier.watchdog_if_due(now);
+    const std::string text = describe_device(session);
+    if (text != last_status_text) {
+      notifier.status(text);
+      last_status_text = text;
+    }
+  }
+  notifier.stopping();
+  ingest->stop();
+  listener.stop();
+  pipe.stop();
+  spdlog::info("stopped: {} states published", state_publisher.published());
+  return exit_code;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<config::ConfigArgs>();
+  CLI::App* c = app.add_subcommand(
+      "run", "The daemon: track the UAV with the LiDAR and broadcast its state over LCM");
+  config::add_config_options(*c, *args);
+  c->callback([args] {
+    const int code = run(*args);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace uavtrack::run

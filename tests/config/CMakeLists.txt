@@ -1,0 +1,13 @@
+uavtrack_add_test(config_daemon_config test_daemon_config.cpp LIBS uavtrack_config uavtrack_config_cli)
+target_compile_definitions(config_daemon_config PRIVATE
+  UAVTRACK_SHIPPED_CONFIG="${PROJECT_SOURCE_DIR}/config/uavtrack.yaml")
+target_link_libraries(config_daemon_config PRIVATE yaml-cpp)
+
+uavtrack_add_test(config_logging test_logging.cpp LIBS uavtrack_config)
+
+uavtrack_add_test(service_systemd_notify test_systemd_notify.cpp LIBS uavtrack_service)
+
+uavtrack_add_test(service_unit_security test_unit_security.cpp)
+target_compile_definitions(service_unit_security PRIVATE
+  UAVTRACK_UNIT_FILE="${PROJECT_SOURCE_DIR}/systemd/uavtrack.service"
+  UAVTRACK_SYSUSERS_FILE="${PROJECT_SOURCE_DIR}/systemd/uavtrack.sysusers")
