@@ -76,7 +76,8 @@ void add_decode(CLI::App& bench) {
     bool json = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* c = bench.add_subcommand("decode", "Decoding Horizon data packets (type 2) into points");
+  CLI::App* c =
+      bench.add_subcommand("decode", "Decoding Horizon data packets (type 2) into points");
   c->add_option("--packets", a->packets, "Packets decoded")->capture_default_str();
   c->add_flag("--json", a->json, "One JSON object on stdout");
   c->callback([a] {

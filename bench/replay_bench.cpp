@@ -72,7 +72,8 @@ std::string to_json(const ReplayBenchResult& r) {
                 "\"realtime_factor\": %.1f, \"peak_rss_mb\": %.1f, \"packets\": %llu, "
                 "\"states\": %llu}",
                 r.capture_seconds, r.capture_mb, r.wall_seconds, r.realtime_factor, r.peak_rss_mb,
-                static_cast<unsigned long long>(r.packets), static_cast<unsigned long long>(r.states));
+                static_cast<unsigned long long>(r.packets),
+                static_cast<unsigned long long>(r.states));
   return buf;
 }
 

@@ -72,7 +72,8 @@ TrackerBenchResult run_tracker_bench(const TrackerBenchOptions& o) {
   dual.start(start);
   core::TrackState last;
   for (int i = 0; i < o.warmup_scans; ++i)
-    last = dual.step({scans[static_cast<std::size_t>(i)].t_ns, scans[static_cast<std::size_t>(i)].points});
+    last = dual.step(
+        {scans[static_cast<std::size_t>(i)].t_ns, scans[static_cast<std::size_t>(i)].points});
   std::vector<double> dual_us;
   dual_us.reserve(static_cast<std::size_t>(o.scans));
   const std::uint64_t allocs_before = allocation_count();
@@ -88,7 +89,8 @@ TrackerBenchResult run_tracker_bench(const TrackerBenchOptions& o) {
   ReferenceTracker reference(5, 50, 0.2);
   reference.start(start);
   for (int i = 0; i < o.warmup_scans; ++i)
-    reference.step({scans[static_cast<std::size_t>(i)].t_ns, scans[static_cast<std::size_t>(i)].points});
+    reference.step(
+        {scans[static_cast<std::size_t>(i)].t_ns, scans[static_cast<std::size_t>(i)].points});
   const std::vector<double> ref_us =
       time_steps(scans, o.warmup_scans, o.warmup_scans + o.reference_scans,
                  [&](const core::ScanView& s) { reference.step(s); });

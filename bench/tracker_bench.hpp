@@ -7,8 +7,8 @@
 namespace uavtrack::bench {
 
 struct TrackerBenchOptions {
-  int scans = 400;         // measured scans (after warm-up)
-  int warmup_scans = 60;   // fills both windows
+  int scans = 400;        // measured scans (after warm-up)
+  int warmup_scans = 60;  // fills both windows
   int reference_scans = 40;
   std::uint64_t seed = 7;
 };

@@ -50,7 +50,3 @@ target_include_directories(uavtrack_driver_bench PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(uavtrack_driver_bench PUBLIC uavtrack_driver_codec)
 uavtrack_warnings(uavtrack_driver_bench)
 
-# Stand-alone runner of the same benchmark: uavtrack_driver_bench_decode [packets]
-add_executable(uavtrack_driver_bench_decode bench/src/decode_bench_main.cpp)
-target_link_libraries(uavtrack_driver_bench_decode PRIVATE uavtrack_driver_bench)
-uavtrack_warnings(uavtrack_driver_bench_decode)

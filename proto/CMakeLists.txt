@@ -47,6 +47,12 @@ add_library(uavtrack_lcmtypes INTERFACE)
 add_dependencies(uavtrack_lcmtypes uavtrack_lcmtypes_cpp)
 target_include_directories(uavtrack_lcmtypes SYSTEM INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 target_link_libraries(uavtrack_lcmtypes INTERFACE PkgConfig::LCM)
+if(UAVTRACK_SANITIZE)
+  # UBSan's vptr check reports "invalid vptr" inside LCM's own header (lcm-cpp-impl.hpp, the
+  # typed subscription callback) on every delivered message; the same tests run clean under
+  # valgrind's memcheck, so the check is turned off for code that uses LCM's C++ wrapper only.
+  target_compile_options(uavtrack_lcmtypes INTERFACE -fno-sanitize=vptr)
+endif()
 
 set(UAVTRACK_LCM_JAR ${UAVTRACK_LCM_JAR} PARENT_SCOPE)
 include(GNUInstallDirs)

@@ -41,6 +41,7 @@ ConfigErrors validate(const DualTrackerConfig& c) {
   check_range(e, "cell_size_m", c.cell_size_m, 0.05, 10.0);
   check_range(e, "bootstrap_scans", c.bootstrap_scans, 0, 10000);
   check_range(e, "index_radius_m", c.index_radius_m, 0.0, 10000.0);
+  check_range(e, "clock_reset_s", c.clock_reset_s, 0.01, 1e6);
   append(validate(c.weighting));
   append(validate(c.noise));
   append(validate(c.process));
@@ -66,6 +67,8 @@ class ModelTracker {
   virtual ~ModelTracker() = default;
   virtual void start(const Kinematics& k) = 0;
   virtual void reset() = 0;
+  // The sensor clock restarted: the next scan continues the track without a prediction step.
+  virtual void rebase() = 0;
   virtual bool active() const = 0;
   virtual int scans_tracked() const = 0;
   virtual Kinematics estimate() const = 0;
@@ -82,8 +85,8 @@ struct Estimator {
   EstimatorReport report;
 };
 
-// A Gaussian over (position, velocity) as the state of Model: the CTRV speed and heading follow from
-// the planar velocity by the Jacobian of (|v|, atan2(vy, vx)); the turn rate starts at 0.
+// A Gaussian over (position, velocity) as the state of Model: the CTRV speed and heading follow
+// from the planar velocity by the Jacobian of (|v|, atan2(vy, vx)); the turn rate starts at 0.
 template <typename Model>
 Gaussian<Model> from_kinematics(const Kinematics& k, const InitialUncertainty& u) {
   Gaussian<Model> g;
@@ -146,6 +149,7 @@ class TrackerImpl final : public ModelTracker {
   }
 
   void reset() override { status_ = TrackStatus::waiting; }
+  void rebase() override { track_started_ = false; }
   bool active() const override {
     return status_ == TrackStatus::tracking || status_ == TrackStatus::coasting;
   }
@@ -190,7 +194,8 @@ class TrackerImpl final : public ModelTracker {
   void measure_into(const ScanWindow& window, Estimator<Model>& e, const Gaussian<Model>& centre,
                     TimeNs t_scan, TrackerCounters& n) {
     const Kinematics k = kinematics(centre);
-    const double sigma = std::sqrt(std::max(0.0, k.covariance.template topLeftCorner<3, 3>().trace() / 3.0));
+    const double sigma =
+        std::sqrt(std::max(0.0, k.covariance.template topLeftCorner<3, 3>().trace() / 3.0));
     GatherQuery q;
     q.centre = k.position;
     q.velocity = k.velocity;
@@ -219,7 +224,8 @@ class TrackerImpl final : public ModelTracker {
     if (a.active && b.active) {
       // Express b relative to a so that angles fuse across the +-pi wrap.
       const typename Model::Vec xb = a.filter.x + Model::difference(b.filter.x, a.filter.x);
-      const Fused<Model::kDim> f = fuse<Model::kDim>(c_.fusion, a.filter.x, a.filter.P, xb, b.filter.P);
+      const Fused<Model::kDim> f =
+          fuse<Model::kDim>(c_.fusion, a.filter.x, a.filter.P, xb, b.filter.P);
       fused_.x = f.x;
       fused_.P = f.P;
       Model::normalize(fused_.x);
@@ -233,8 +239,9 @@ class TrackerImpl final : public ModelTracker {
   void feed_back(bool any_measured) {
     for (auto& e : est_) {
       if (!e.active) continue;
-      const bool take = c_.feedback == Feedback::overwrite ||
-                        (c_.feedback == Feedback::reseed_unmeasured && any_measured && !e.report.measured);
+      const bool take =
+          c_.feedback == Feedback::overwrite ||
+          (c_.feedback == Feedback::reseed_unmeasured && any_measured && !e.report.measured);
       if (take) e.filter = fused_;
     }
   }
@@ -307,8 +314,10 @@ class DualTracker::Impl {
         window_(c.window_capacity, c.cell_size_m),
         cv_(std::make_unique<TrackerImpl<KfCv>>(c)),
         current_(cv_.get()),
-        index_radius_(c.index_radius_m > 0.0 ? c.index_radius_m
-                      : c.max_search_radius_m + (c.motion_compensated_search ? 2.0 : 7.0)) {
+        clock_reset_ns_(static_cast<TimeNs>(c.clock_reset_s * 1e9)),
+        index_radius_(c.index_radius_m > 0.0
+                          ? c.index_radius_m
+                          : c.max_search_radius_m + (c.motion_compensated_search ? 2.0 : 7.0)) {
     if (c.model == MotionModel::ekf_ctrv) ctrv_ = std::make_unique<TrackerImpl<EkfCtrv>>(c);
   }
 
@@ -330,6 +339,14 @@ class DualTracker::Impl {
   TrackState step(const ScanView& scan) {
     TrackState out;
     out.t_ns = scan.t_ns;
+    if (have_scan_ && last_scan_t_ - scan.t_ns > clock_reset_ns_) {
+      // Far older than the last scan: the device restarted its clock (a reboot, a new time
+      // source). Old scans are of another time base; the track goes on from its last estimate.
+      ++counters_.clock_resets;
+      window_.clear();
+      current_->rebase();
+      have_scan_ = false;
+    }
     if (have_scan_ && scan.t_ns <= last_scan_t_) {
       ++counters_.scans_rejected;
       out.scan_rejected = true;
@@ -371,6 +388,7 @@ class DualTracker::Impl {
   std::unique_ptr<ModelTracker> cv_;
   std::unique_ptr<ModelTracker> ctrv_;  // only for the EKF
   ModelTracker* current_;               // the one that runs the track
+  TimeNs clock_reset_ns_;
   double index_radius_;
   TrackStatus status_ = TrackStatus::waiting;
   bool have_scan_ = false;
@@ -378,8 +396,7 @@ class DualTracker::Impl {
   TrackerCounters counters_;
 };
 
-DualTracker::DualTracker(const DualTrackerConfig& config)
-    : impl_(std::make_unique<Impl>(config)) {}
+DualTracker::DualTracker(const DualTrackerConfig& config) : impl_(std::make_unique<Impl>(config)) {}
 DualTracker::~DualTracker() = default;
 DualTracker::DualTracker(DualTracker&&) noexcept = default;
 DualTracker& DualTracker::operator=(DualTracker&&) noexcept = default;

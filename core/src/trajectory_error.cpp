@@ -12,7 +12,8 @@ std::optional<Eigen::Vector3d> interpolate(std::span<const TimedPosition> truth,
                                       [](const TimedPosition& a, TimeNs v) { return a.t_ns < v; });
   if (after->t_ns == t || after == truth.begin()) return after->p;
   const auto before = after - 1;
-  const double f = static_cast<double>(t - before->t_ns) / static_cast<double>(after->t_ns - before->t_ns);
+  const double f =
+      static_cast<double>(t - before->t_ns) / static_cast<double>(after->t_ns - before->t_ns);
   return Eigen::Vector3d(before->p + f * (after->p - before->p));
 }
 

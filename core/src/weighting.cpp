@@ -69,7 +69,8 @@ Measurement make_measurement(const WeightedMean& mean, const MeasurementNoiseCon
     const double n = std::max(1.0, mean.effective_count());
     const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
     const double s2 = c.point_sigma_m * c.point_sigma_m;
-    const Eigen::Matrix3d spread = (n * mean.covariance() + c.prior_points * s2 * I) / (n + c.prior_points);
+    const Eigen::Matrix3d spread =
+        (n * mean.covariance() + c.prior_points * s2 * I) / (n + c.prior_points);
     m.R = spread / n + c.floor_sigma_m * c.floor_sigma_m * I;
   }
   return m;

@@ -44,7 +44,8 @@ int window_length(const WindowPolicyConfig& c, const WindowRange& r, double dist
                   double speed_mps) {
   double i = distance_window(r, std::isfinite(distance_m) ? std::abs(distance_m) : 0.0,
                              max_distance(c, r));
-  if (c.speed_term && std::isfinite(speed_mps)) i = std::min(i, std::floor(speed_window(c, speed_mps)));
+  if (c.speed_term && std::isfinite(speed_mps))
+    i = std::min(i, std::floor(speed_window(c, speed_mps)));
   if (!std::isfinite(i)) i = r.max_scans;
   return std::clamp(static_cast<int>(std::lround(std::clamp(i, 0.0, 1e6))), r.min_scans,
                     r.max_scans);

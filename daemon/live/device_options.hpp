@@ -10,9 +10,9 @@
 namespace uavtrack::live {
 
 struct DeviceArgs {
-  std::string code;        // broadcast code; empty: the first device heard
-  std::string device_ip;   // only this device address
-  std::string host_ip;     // announced in the handshake; empty: towards the device
+  std::string code;       // broadcast code; empty: the first device heard
+  std::string device_ip;  // only this device address
+  std::string host_ip;    // announced in the handshake; empty: towards the device
   std::string bind = "0.0.0.0";
   std::uint16_t broadcast_port = 55000;
   std::uint16_t cmd_port = 55501;
@@ -22,6 +22,7 @@ struct DeviceArgs {
 
 void add_device_options(CLI::App& cmd, DeviceArgs& args);
 // The session configuration, or an error naming the option and the expected form.
-std::optional<driver::DeviceSessionConfig> session_config(const DeviceArgs& args, std::string& error);
+std::optional<driver::DeviceSessionConfig> session_config(const DeviceArgs& args,
+                                                          std::string& error);
 
 }  // namespace uavtrack::live

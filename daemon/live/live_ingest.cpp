@@ -12,7 +12,8 @@ std::int64_t realtime_ns() {
 
 namespace {
 std::uint32_t host_order(const driver::Ipv4& ip) {
-  return std::uint32_t{ip[0]} << 24 | std::uint32_t{ip[1]} << 16 | std::uint32_t{ip[2]} << 8 | ip[3];
+  return std::uint32_t{ip[0]} << 24 | std::uint32_t{ip[1]} << 16 | std::uint32_t{ip[2]} << 8 |
+         ip[3];
 }
 }  // namespace
 
@@ -43,7 +44,8 @@ void LiveIngest::on_datagram(std::span<const std::uint8_t> payload, const driver
   if (recorder_) {
     const driver::UdpDatagram d{host_order(from.ip), host_ip_, from.port, session_->data_port(),
                                 payload};
-    if (!recorder_->write(realtime_ns(), d)) record_failures_.fetch_add(1, std::memory_order_relaxed);
+    if (!recorder_->write(realtime_ns(), d))
+      record_failures_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 

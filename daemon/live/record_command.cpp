@@ -31,9 +31,8 @@ int run(const RecordArgs& a) {
     std::fprintf(stderr, "uavtrack record: %s\n", error.c_str());
     return 2;
   }
-  driver::RotatingPcapWriter writer(
-      a.out, {static_cast<std::uint64_t>(a.rotate_mb * 1e6),
-              static_cast<std::int64_t>(a.rotate_seconds * 1e9)});
+  driver::RotatingPcapWriter writer(a.out, {static_cast<std::uint64_t>(a.rotate_mb * 1e6),
+                                            static_cast<std::int64_t>(a.rotate_seconds * 1e9)});
   if (!writer.ok()) {
     std::fprintf(stderr, "uavtrack record: %s\n", writer.error().c_str());
     return 2;

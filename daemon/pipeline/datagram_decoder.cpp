@@ -30,7 +30,8 @@ bool DatagramDecoder::decode(std::span<const std::uint8_t> payload, PointBlock& 
   counters_.last_timestamp_type = static_cast<std::uint8_t>(packet->header.timestamp_type);
 
   const auto& layout = driver::layout_of(packet->header.data_type);
-  const std::int64_t interval = layout.record_interval_ns * static_cast<std::int64_t>(layout.records_per_packet);
+  const std::int64_t interval =
+      layout.record_interval_ns * static_cast<std::int64_t>(layout.records_per_packet);
   const std::int64_t t = packet->time_ns;
   if (have_last_ && interval == last_interval_ns_ && interval > 0) {
     // In double: a device's clock may jump anywhere in int64 (reboot, new time source).
@@ -44,7 +45,8 @@ bool DatagramDecoder::decode(std::span<const std::uint8_t> payload, PointBlock& 
   have_last_ = true;
   last_interval_ns_ = interval;
   // Saturating: the next packet is expected one packet later, unless that is past int64.
-  const std::int64_t span = static_cast<std::int64_t>(packet->record_count) * layout.record_interval_ns;
+  const std::int64_t span =
+      static_cast<std::int64_t>(packet->record_count) * layout.record_interval_ns;
   expected_next_ns_ = t > INT64_MAX - span ? INT64_MAX : t + span;
   return true;
 }

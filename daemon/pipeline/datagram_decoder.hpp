@@ -15,12 +15,12 @@ inline constexpr std::size_t kDecodeErrorCount =
     static_cast<std::size_t>(driver::DecodeError::output_too_small) + 1;
 
 struct DecoderCounters {
-  std::uint64_t packets = 0;       // point packets decoded
+  std::uint64_t packets = 0;  // point packets decoded
   std::uint64_t points = 0;
-  std::uint64_t imu_packets = 0;   // decoded and not used by the tracker
-  std::uint64_t rejected = 0;      // all reasons
+  std::uint64_t imu_packets = 0;  // decoded and not used by the tracker
+  std::uint64_t rejected = 0;     // all reasons
   std::array<std::uint64_t, kDecodeErrorCount> rejected_by_reason{};  // by driver::DecodeError
-  std::uint64_t gaps = 0;          // timestamp jumps over 1.8 packet intervals
+  std::uint64_t gaps = 0;  // timestamp jumps over 1.8 packet intervals
   std::uint64_t lost_packets_estimate = 0;
   std::uint32_t last_status_code = 0;
   std::uint8_t last_timestamp_type = 0;

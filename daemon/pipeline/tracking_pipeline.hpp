@@ -29,9 +29,9 @@ struct PipelineConfig {
 };
 
 struct PipelineCounters {
-  DecoderCounters decoder;               // ingest thread's view, copied at snapshot
-  std::uint64_t ring_drops = 0;          // blocks dropped on a full ring (live only)
-  std::uint64_t ring_high_water = 0;     // most blocks waiting at once
+  DecoderCounters decoder;            // ingest thread's view, copied at snapshot
+  std::uint64_t ring_drops = 0;       // blocks dropped on a full ring (live only)
+  std::uint64_t ring_high_water = 0;  // most blocks waiting at once
   std::uint64_t states = 0;
   core::ScanAssemblerCounters scans;
   core::TrackerCounters tracker;

@@ -81,6 +81,7 @@ ReplayResult run_replay(const ReplayRequest& q) {
   std::optional<pipeline::CsvWriter> csv;
   pipeline::StatusTimeline timeline(!q.truth.empty());
   std::vector<pipeline::StateSink*> sinks{&timeline};
+  sinks.insert(sinks.end(), q.sinks.begin(), q.sinks.end());
   if (!q.out_tum.empty()) {
     tum_file.emplace(q.out_tum);
     if (!tum_file->ok()) return failure(2, tum_file->error());
@@ -122,8 +123,9 @@ ReplayResult run_replay(const ReplayRequest& q) {
         std::this_thread::sleep_until(due);
       }
       pipe.push_datagram(d.udp.payload, 0);
-      progress.update(source.progress(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+      progress.update(
+          source.progress(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
     }
     pipe.finish();
     r.capture = source.counters();
@@ -136,11 +138,13 @@ ReplayResult run_replay(const ReplayRequest& q) {
       break;
     }
   } while (q.loop);
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   r.states = timeline.scans();
   r.tum_lines = tum ? tum->lines() : 0;
   r.timeline = timeline.describe();
-  if (!q.truth.empty()) r.error_vs_truth = core::evaluate(timeline.estimates(), truth.poses, r.rule);
+  if (!q.truth.empty())
+    r.error_vs_truth = core::evaluate(timeline.estimates(), truth.poses, r.rule);
   return r;
 }
 
@@ -149,7 +153,8 @@ std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
   const auto& c = r.capture;
   const auto& p = r.pipeline;
   o << "capture   " << q.capture << "\n";
-  o << "records   " << c.records << " read, " << c.datagrams << " to data port " << q.filter.data_port;
+  o << "records   " << c.records << " read, " << c.datagrams << " to data port "
+    << q.filter.data_port;
   std::uint64_t skipped = c.other_port + c.other_source;
   for (auto n : c.skipped_frames) skipped += n;
   o << ", " << skipped << " skipped";
@@ -164,7 +169,8 @@ std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
     part("other port", c.other_port);
     part("other source", c.other_source);
     for (int i = 0; i < driver::kFrameSkipCount; ++i)
-      part(std::string(driver::to_string(static_cast<driver::FrameSkip>(i))).c_str(), c.skipped_frames[static_cast<std::size_t>(i)]);
+      part(std::string(driver::to_string(static_cast<driver::FrameSkip>(i))).c_str(),
+           c.skipped_frames[static_cast<std::size_t>(i)]);
     o << ")";
   }
   o << "\n";
@@ -182,8 +188,8 @@ std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
     o << ")";
   }
   o << "\n";
-  o << "gaps      " << p.decoder.gaps << " in sensor time (about " << p.decoder.lost_packets_estimate
-    << " packets lost)\n";
+  o << "gaps      " << p.decoder.gaps << " in sensor time (about "
+    << p.decoder.lost_packets_estimate << " packets lost)\n";
   o << "points    " << p.tracker.points.accepted << " near the track (indexed), "
     << p.tracker.points.outside_region << " elsewhere, " << p.tracker.points.no_return
     << " no-return, " << p.tracker.points.non_finite << " non-finite, " << p.scans.late_points
@@ -201,7 +207,8 @@ std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
   if (r.error_vs_truth) {
     const auto& e = *r.error_vs_truth;
     if (e.not_available()) {
-      std::snprintf(buf, sizeof buf, "error     RMSE N/A (%s; RMSE %.3f m, max %.3f m, completeness %.0f%%)\n",
+      std::snprintf(buf, sizeof buf,
+                    "error     RMSE N/A (%s; RMSE %.3f m, max %.3f m, completeness %.0f%%)\n",
                     e.diverged ? "diverged" : "incomplete", e.rmse_m, e.max_error_m,
                     100.0 * e.completeness);
     } else {

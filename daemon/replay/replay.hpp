@@ -6,10 +6,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "../pipeline/tracking_pipeline.hpp"
 #include "uavtrack/core/trajectory_error.hpp"
 #include "uavtrack/driver/capture_source.hpp"
-#include "../pipeline/tracking_pipeline.hpp"
 
 namespace uavtrack::replay {
 
@@ -20,11 +21,12 @@ struct ReplayRequest {
   driver::CaptureFilter filter;
   std::optional<Eigen::Vector3d> init;  // start of the track (sensor frame, m)
   std::optional<Eigen::Vector3d> init_velocity;
-  std::string out_tum;   // states as TUM, or empty
-  std::string out_csv;   // extended CSV, or empty
-  std::string truth;     // ground truth TUM to compare with, or empty
+  std::string out_tum;  // states as TUM, or empty
+  std::string out_csv;  // extended CSV, or empty
+  std::string truth;    // ground truth TUM to compare with, or empty
   pipeline::PipelineConfig pipeline;
   bool progress = true;  // progress on stderr (a bar on a terminal, lines otherwise)
+  std::vector<pipeline::StateSink*> sinks;  // more sinks (e.g. the daemon's LCM publisher)
 };
 
 struct ReplayResult {

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "daemon_config.hpp"
+#include "lcm_publishers.hpp"
 #include "replay.hpp"
 
 namespace uavtrack::replay {
@@ -14,7 +16,9 @@ struct ReplayArgs {
   std::string init;
   std::string init_velocity;
   std::string source_ip;
-  std::string model = "ekf";
+  std::string model;  // "": the configuration's (ekf by default)
+  std::string config_path;
+  std::string lcm_url;
   bool quiet = false;
 };
 
@@ -22,14 +26,16 @@ int run(ReplayArgs& a) {
   ReplayRequest& q = a.request;
   const auto speed = parse_speed(a.speed);
   if (!speed) {
-    std::fprintf(stderr, "uavtrack replay: --speed %s: expected 'max' or a factor > 0\n", a.speed.c_str());
+    std::fprintf(stderr, "uavtrack replay: --speed %s: expected 'max' or a factor > 0\n",
+                 a.speed.c_str());
     return 2;
   }
   q.speed = *speed;
   if (!a.init.empty()) {
     q.init = parse_xyz(a.init);
     if (!q.init) {
-      std::fprintf(stderr, "uavtrack replay: --init %s: expected X,Y,Z in metres\n", a.init.c_str());
+      std::fprintf(stderr, "uavtrack replay: --init %s: expected X,Y,Z in metres\n",
+                   a.init.c_str());
       return 2;
     }
   }
@@ -49,11 +55,41 @@ int run(ReplayArgs& a) {
       return 2;
     }
   }
-  q.pipeline.tracker.model = a.model == "kf" ? core::MotionModel::kf_cv : core::MotionModel::ekf_ctrv;
+  std::string state_channel = "UAVTRACK_STATE";
+  if (!a.config_path.empty()) {
+    // The daemon's configuration file: tracker, scan cut and start of the track.
+    const config::LoadResult loaded = config::load_config(a.config_path);
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "uavtrack replay: %s\n", loaded.describe().c_str());
+      return 2;
+    }
+    q.pipeline.tracker = config::tracker_config(loaded.config);
+    q.pipeline.scan = loaded.config.scan;
+    if (!q.init && loaded.config.track.start_position) {
+      q.init = loaded.config.track.start_position;
+      q.init_velocity = loaded.config.track.start_velocity;
+    }
+    state_channel = loaded.config.lcm.state_channel;
+  }
+  if (a.model == "kf") q.pipeline.tracker.model = core::MotionModel::kf_cv;
+  if (a.model == "ekf") q.pipeline.tracker.model = core::MotionModel::ekf_ctrv;
+  std::unique_ptr<lcm::LCM> lcm;
+  std::unique_ptr<lcm_io::LcmStatePublisher> publisher;
+  if (!a.lcm_url.empty()) {
+    lcm = std::make_unique<lcm::LCM>(a.lcm_url);
+    if (!lcm->good()) {
+      std::fprintf(stderr, "uavtrack replay: --lcm-url %s: LCM cannot open it\n",
+                   a.lcm_url.c_str());
+      return 2;
+    }
+    publisher = std::make_unique<lcm_io::LcmStatePublisher>(*lcm, state_channel);
+    q.sinks.push_back(publisher.get());
+  }
   if (!q.init) {
     std::fprintf(stderr,
-                 "uavtrack replay: no start position: give --init X,Y,Z (automatic "
-                 "initialisation is not available yet); the capture is replayed without a track\n");
+                 "uavtrack replay: no start position: give --init X,Y,Z or a --config with "
+                 "track.start_position (automatic initialisation is not available yet); the "
+                 "capture is replayed without a track\n");
   }
   q.progress = !a.quiet;
   const ReplayResult r = run_replay(q);
@@ -76,9 +112,13 @@ void add_replay_command(CLI::App& app) {
   c->add_flag("--loop", args->request.loop, "Replay again and again (each pass a fresh track)");
   c->add_option("--init", args->init, "Start of the track: X,Y,Z in metres, sensor frame");
   c->add_option("--init-velocity", args->init_velocity, "Initial velocity VX,VY,VZ in m/s");
-  c->add_option("--model", args->model, "Motion model")
-      ->check(CLI::IsMember({"kf", "ekf"}))
-      ->capture_default_str();
+  c->add_option("--model", args->model, "Motion model (default: the configuration's, ekf)")
+      ->check(CLI::IsMember({"kf", "ekf"}));
+  c->add_option("--config", args->config_path,
+                "The daemon's YAML configuration: tracker, scan and track.start_position");
+  c->add_option("--lcm-url", args->lcm_url,
+                "Also publish each state over LCM, as the daemon does (e.g. udpm://... or "
+                "file:///path/states.lcmlog?mode=w)");
   c->add_option("--data-port", args->request.filter.data_port, "UDP port of the point data")
       ->capture_default_str();
   c->add_option("--source-ip", args->source_ip, "Only datagrams from this device IP");

@@ -100,7 +100,8 @@ int run(const config::ConfigArgs& args) {
 
   lcm::LCM lcm(cfg.lcm.url);
   if (!lcm.good()) {
-    spdlog::critical("LCM: cannot open {} (for udpm, the host needs a multicast route)", cfg.lcm.url);
+    spdlog::critical("LCM: cannot open {} (for udpm, the host needs a multicast route)",
+                     cfg.lcm.url);
     return 1;
   }
   service::SystemdNotifier notifier;
@@ -149,14 +150,14 @@ int run(const config::ConfigArgs& args) {
 
   std::unique_ptr<live::LiveIngest> ingest;
   try {
-    ingest = std::make_unique<live::LiveIngest>(
-        session_config(cfg.device), &pipe, nullptr, [](const driver::SessionEvent& e) {
-          if (e.kind == driver::SessionEvent::Kind::lost) {
-            spdlog::warn("device: {}", e.text);
-          } else {
-            spdlog::info("device: {}", e.text);
-          }
-        });
+    ingest = std::make_unique<live::LiveIngest>(session_config(cfg.device), &pipe, nullptr,
+                                                [](const driver::SessionEvent& e) {
+                                                  if (e.kind == driver::SessionEvent::Kind::lost) {
+                                                    spdlog::warn("device: {}", e.text);
+                                                  } else {
+                                                    spdlog::info("device: {}", e.text);
+                                                  }
+                                                });
   } catch (const std::exception& e) {
     spdlog::critical("device sockets: {}", e.what());
     return 1;
@@ -166,8 +167,7 @@ int run(const config::ConfigArgs& args) {
   ingest->start();
   notifier.ready_with_status(describe_device(ingest->snapshot()));
   spdlog::info("up: data port {}, LCM {} (state {}, status {}, commands {})", ingest->data_port(),
-               cfg.lcm.url, cfg.lcm.state_channel, cfg.lcm.status_channel,
-               cfg.lcm.command_channel);
+               cfg.lcm.url, cfg.lcm.state_channel, cfg.lcm.status_channel, cfg.lcm.command_channel);
 
   const auto started = std::chrono::steady_clock::now();
   const auto period = std::chrono::duration_cast<std::chrono::nanoseconds>(

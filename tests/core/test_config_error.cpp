@@ -1,7 +1,7 @@
-#include "uavtrack/core/config_error.hpp"
-
 #include <catch2/catch.hpp>
 #include <limits>
+
+#include "uavtrack/core/config_error.hpp"
 
 using namespace uavtrack::core;
 

@@ -1,11 +1,10 @@
-#include "uavtrack/core/dual_tracker.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "synthetic_stream.hpp"
+#include "uavtrack/core/dual_tracker.hpp"
 
 using namespace uavtrack;
 using core::DualTracker;
@@ -48,7 +47,8 @@ RunResult run(DualTracker& tracker, synthetic::SyntheticStream& stream, double s
     sum2 += e * e;
     ++n;
     r.max_error_m = std::max(r.max_error_m, e);
-    if (gap_end_s >= 0.0 && t > gap_end_s + 0.3) r.max_error_after_gap_m = std::max(r.max_error_after_gap_m, e);
+    if (gap_end_s >= 0.0 && t > gap_end_s + 0.3)
+      r.max_error_after_gap_m = std::max(r.max_error_after_gap_m, e);
   }
   r.rmse_m = n > 0 ? std::sqrt(sum2 / n) : std::numeric_limits<double>::infinity();
   return r;
@@ -91,7 +91,8 @@ TEST_CASE("dual trackers keep a straight 8 m/s pass with clutter within 5 cm RMS
   auto config = scene(13);
   for (double y = -8.0; y <= 8.0; y += 2.0) config.clutter.emplace_back(8.8, y, 2.0);
   const auto model = GENERATE(MotionModel::kf_cv, MotionModel::ekf_ctrv);
-  synthetic::SyntheticStream stream(config, synthetic::straight({8.0, -10.0, 2.0}, {0.0, 8.0, 0.0}));
+  synthetic::SyntheticStream stream(config,
+                                    synthetic::straight({8.0, -10.0, 2.0}, {0.0, 8.0, 0.0}));
   DualTrackerConfig c;
   c.model = model;
   DualTracker tracker(c);
@@ -139,7 +140,8 @@ TEST_CASE("no points for longer than lost_after_s: the track is lost, then resta
 
 TEST_CASE("the constant-window baselines track a slow pass") {
   const int scans = GENERATE(2, 5, 10, 20, 50);
-  synthetic::SyntheticStream stream(scene(16), synthetic::straight({10.0, -2.0, 2.0}, {0.0, 1.0, 0.0}));
+  synthetic::SyntheticStream stream(scene(16),
+                                    synthetic::straight({10.0, -2.0, 2.0}, {0.0, 1.0, 0.0}));
   DualTracker tracker(core::baseline_config(scans));
   const RunResult r = run(tracker, stream, 3.0, 0.6);
   INFO("window " << scans << " rmse " << r.rmse_m);
@@ -221,4 +223,32 @@ TEST_CASE("windows adapt: AST shortens for a fast UAV, ADT lengthens with distan
   CHECK(s.adt.window_scans >= 22);
   CHECK(s.adt.window_scans <= 25);
   CHECK(s.ast.window_scans == 5);  // d_max of AST is 28 m: the longest window
+}
+
+TEST_CASE("a restarted sensor clock empties the window and the track goes on") {
+  synthetic::SyntheticStream before(scene(19),
+                                    synthetic::straight({10.0, 0.0, 2.0}, {0.0, 1.0, 0.0}));
+  DualTracker tracker(DualTrackerConfig{});
+  tracker.start(before.truth_at(0.0));
+  core::TrackState s;
+  for (int i = 0; i < 100; ++i) {
+    const auto pts = before.next_scan();
+    s = tracker.step({before.scan_time_ns(), pts});
+  }
+  REQUIRE(s.status == TrackStatus::tracking);
+  const Eigen::Vector3d where = s.position;
+  // The device rebooted: its clock starts again near 0 while the UAV stays where it was.
+  auto config = scene(20);
+  config.t0_ns = 10'000'000;
+  synthetic::SyntheticStream after(config, [&](double) { return where; });
+  for (int i = 0; i < 50; ++i) {
+    const auto pts = after.next_scan();
+    s = tracker.step({after.scan_time_ns(), pts});
+    CHECK_FALSE(s.scan_rejected);
+  }
+  CHECK(tracker.counters().clock_resets == 1);
+  CHECK(s.status == TrackStatus::tracking);
+  CHECK((s.position - where).norm() < 0.1);
+  // A scan a little older than the last one is still rejected.
+  CHECK(tracker.step({after.scan_time_ns() - 5'000'000, {}}).scan_rejected);
 }

@@ -1,8 +1,8 @@
-#include "uavtrack/core/scan_assembler.hpp"
-
 #include <catch2/catch.hpp>
 #include <limits>
 #include <vector>
+
+#include "uavtrack/core/scan_assembler.hpp"
 
 using namespace uavtrack::core;
 

@@ -1,7 +1,7 @@
-#include "uavtrack/core/trajectory_error.hpp"
-
 #include <catch2/catch.hpp>
 #include <vector>
+
+#include "uavtrack/core/trajectory_error.hpp"
 
 using namespace uavtrack::core;
 

@@ -39,7 +39,8 @@ TEST_CASE("live and replayed states of the same packets are identical") {
   spec.stream.background_points = 2000;
   spec.trajectory = synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0);
   spec.seconds = 1.5;
-  REQUIRE(capture::write_synthetic_capture(spec, dir.file("source.pcap"), dir.file("truth.tum")).ok);
+  REQUIRE(
+      capture::write_synthetic_capture(spec, dir.file("source.pcap"), dir.file("truth.tum")).ok);
   const Eigen::Vector3d start(14.0, 0.0, 1.5);
 
   // The live path: session -> pipeline (live mode: a full ring drops, never waits) -> TUM.

@@ -1,10 +1,9 @@
-#include "uavtrack/driver/capture_source.hpp"
-
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <vector>
 
 #include "temp_dir.hpp"
+#include "uavtrack/driver/capture_source.hpp"
 #include "uavtrack/driver/pcap_writer.hpp"
 
 using namespace uavtrack::driver;
@@ -44,7 +43,7 @@ TEST_CASE("an unsupported link type is refused with the file and the type") {
   TempDir dir("capture-link");
   const std::string path = dir.file("usb.pcap");
   // A classic pcap header (microseconds, v2.4, snaplen 65535) with link type 189 (USB).
-  const unsigned char header[24] = {0xd4, 0xc3, 0xb2, 0xa1, 2, 0, 4, 0, 0, 0, 0, 0,
+  const unsigned char header[24] = {0xd4, 0xc3, 0xb2, 0xa1, 2,    0,    4, 0, 0,   0, 0, 0,
                                     0,    0,    0,    0,    0xff, 0xff, 0, 0, 189, 0, 0, 0};
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(header), 24);
   CaptureSource src(path, {});

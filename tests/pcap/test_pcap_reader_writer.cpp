@@ -131,7 +131,8 @@ TEST_CASE("rotation starts a new numbered file by size and by age") {
     CHECK(n == (std::string(f) == "size-0002.pcap" ? 1 : 3));
   }
   RotatingPcapWriter by_age(dir.file("age.pcap"), {0, 1'000'000'000});
-  for (int i = 0; i < 5; ++i) REQUIRE(by_age.write(i * 600'000'000LL, d));  // 0, 0.6 | 1.2, 1.8 | 2.4
+  for (int i = 0; i < 5; ++i)
+    REQUIRE(by_age.write(i * 600'000'000LL, d));  // 0, 0.6 | 1.2, 1.8 | 2.4
   CHECK(by_age.files() == 3);
   RotatingPcapWriter plain(dir.file("plain.pcap"), {});
   REQUIRE(plain.write(0, d));

@@ -1,17 +1,15 @@
-#include "uavtrack/driver/udp_frame.hpp"
-
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <vector>
+
+#include "uavtrack/driver/udp_frame.hpp"
 
 using namespace uavtrack::driver;
 
 namespace {
 const std::vector<std::uint8_t> kPayload = {1, 2, 3, 4, 5, 6, 7};
 
-UdpDatagram datagram() {
-  return UdpDatagram{0x7F000002, 0x7F000001, 60001, 56001, kPayload};
-}
+UdpDatagram datagram() { return UdpDatagram{0x7F000002, 0x7F000001, 60001, 56001, kPayload}; }
 
 // An Ethernet frame around the payload, as build_udp_frame makes it.
 std::vector<std::uint8_t> ethernet_frame() {
@@ -61,7 +59,8 @@ TEST_CASE("every supported link type yields the datagram") {
   const std::uint32_t inet = 2;
   std::memcpy(af.data(), &inet, 4);
   check_datagram(extract_udp(static_cast<int>(LinkType::bsd_loopback), with_prefix(af, ip)));
-  check_datagram(extract_udp(static_cast<int>(LinkType::openbsd_loop), with_prefix({0, 0, 0, 2}, ip)));
+  check_datagram(
+      extract_udp(static_cast<int>(LinkType::openbsd_loop), with_prefix({0, 0, 0, 2}, ip)));
   // Linux cooked v1: 16 bytes, protocol at 14. v2: 20 bytes, protocol first.
   std::vector<std::uint8_t> sll(16, 0);
   sll[14] = 0x08;

@@ -1,8 +1,7 @@
-#include "datagram_decoder.hpp"
-
 #include <catch2/catch.hpp>
 #include <vector>
 
+#include "datagram_decoder.hpp"
 #include "uavtrack/driver/data_packet.hpp"
 
 using namespace uavtrack;

@@ -1,5 +1,3 @@
-#include "replay.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "replay.hpp"
 #include "synthetic_capture.hpp"
 #include "temp_dir.hpp"
 
@@ -65,7 +64,8 @@ TEST_CASE("a synthetic capture replays to a track within 5 cm of its ground trut
 TEST_CASE("pcapng from editcap gives identical states, pacing does not change them") {
   TempDir dir("replay-ng");
   make_capture(dir);
-  const std::string cmd = "editcap -F pcapng '" + dir.file("c.pcap") + "' '" + dir.file("c.pcapng") + "'";
+  const std::string cmd =
+      "editcap -F pcapng '" + dir.file("c.pcap") + "' '" + dir.file("c.pcapng") + "'";
   REQUIRE(std::system(cmd.c_str()) == 0);
   const auto a = replay::run_replay(request(dir, dir.file("c.pcap"), dir.file("a.tum")));
   const auto b = replay::run_replay(request(dir, dir.file("c.pcapng"), dir.file("b.tum")));
@@ -89,8 +89,10 @@ TEST_CASE("a truncated capture: states up to the damage, and an error naming fil
   const auto q = request(dir, dir.file("c.pcap"), dir.file("cut.tum"));
   const auto r = replay::run_replay(q);
   CHECK(r.exit_code == 3);
-  CHECK_THAT(r.error, Catch::Contains("c.pcap") && Catch::Contains("record 2500"));  // (3,550,019 - 24) / 1,420 bytes a record
-  CHECK(r.states >= 99);  // the first half of the capture was tracked
+  CHECK_THAT(r.error,
+             Catch::Contains("c.pcap") &&
+                 Catch::Contains("record 2500"));  // (3,550,019 - 24) / 1,420 bytes a record
+  CHECK(r.states >= 99);                           // the first half of the capture was tracked
   CHECK(r.tum_lines == r.states);
 }
 

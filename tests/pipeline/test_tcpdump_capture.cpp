@@ -46,9 +46,11 @@ TEST_CASE("a capture by the real tcpdump replays to the same states as our own w
   capture::SyntheticPacketStream packets(stream, synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0));
   std::vector<std::vector<std::uint8_t>> datagrams;
   for (int s = 0; s < 100; ++s) {
-    REQUIRE(packets.next_scan([&](std::span<const std::uint8_t> p, core::TimeNs) {
-      datagrams.emplace_back(p.begin(), p.end());
-    }).empty());
+    REQUIRE(packets
+                .next_scan([&](std::span<const std::uint8_t> p, core::TimeNs) {
+                  datagrams.emplace_back(p.begin(), p.end());
+                })
+                .empty());
   }
   {
     driver::PcapWriter w(dir.file("ours.pcap"));
@@ -75,11 +77,13 @@ TEST_CASE("a capture by the real tcpdump replays to the same states as our own w
     const int status = tcpdump.stop();
     INFO(slurp(dir.file("tcpdump.log")));
     CHECK(WIFEXITED(status));
-    CHECK_THAT(slurp(dir.file("tcpdump.log")), Catch::Contains(std::to_string(datagrams.size()) + " packets captured"));
+    CHECK_THAT(slurp(dir.file("tcpdump.log")),
+               Catch::Contains(std::to_string(datagrams.size()) + " packets captured"));
   }
   close(sender);
   close(receiver);
-  const std::string ng = "editcap -F pcapng '" + dir.file("tcpdump.pcap") + "' '" + dir.file("tcpdump.pcapng") + "'";
+  const std::string ng =
+      "editcap -F pcapng '" + dir.file("tcpdump.pcap") + "' '" + dir.file("tcpdump.pcapng") + "'";
   REQUIRE(std::system(ng.c_str()) == 0);
 
   const auto replay_to = [&](const std::string& capture, const std::string& out) {

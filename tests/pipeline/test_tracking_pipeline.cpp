@@ -1,10 +1,9 @@
-#include "tracking_pipeline.hpp"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
 #include "synthetic_capture.hpp"
+#include "tracking_pipeline.hpp"
 
 using namespace uavtrack;
 

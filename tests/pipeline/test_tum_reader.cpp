@@ -1,9 +1,8 @@
-#include "tum_reader.hpp"
-
 #include <catch2/catch.hpp>
 #include <fstream>
 
 #include "temp_dir.hpp"
+#include "tum_reader.hpp"
 
 using namespace uavtrack;
 

@@ -26,10 +26,11 @@ class Tcpdump {
  public:
   Tcpdump(const std::string& out, const std::string& log, std::uint16_t port) {
     const std::string filter = "udp and dst port " + std::to_string(port);
-    const std::string cmd = "exec tcpdump -i lo -n -U --immediate-mode -B 16384 -Z root -w '" + out + "' '" +
-                            filter + "' 2>'" + log + "'";
+    const std::string cmd = "exec tcpdump -i lo -n -U --immediate-mode -B 16384 -Z root -w '" +
+                            out + "' '" + filter + "' 2>'" + log + "'";
     const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-    REQUIRE(posix_spawn(&pid_, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
+    REQUIRE(posix_spawn(&pid_, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) ==
+            0);
     // tcpdump says "listening on lo" once it captures.
     for (int i = 0; i < 100 && slurp(log).find("listening on") == std::string::npos; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -55,4 +56,3 @@ class Tcpdump {
  private:
   pid_t pid_ = -1;
 };
-

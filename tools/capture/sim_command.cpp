@@ -73,8 +73,11 @@ void add_sim_command(CLI::App& app) {
   c->add_option("--scenario", args->scenario, "Scenario")
       ->check(CLI::IsMember({"circle", "pass", "hover"}))
       ->capture_default_str();
-  c->add_option("--seconds", args->seconds, "Duration")->check(CLI::Range(0.05, 600.0))->capture_default_str();
-  c->add_option("--seed", args->seed, "Seed: the same seed writes the same bytes")->capture_default_str();
+  c->add_option("--seconds", args->seconds, "Duration")
+      ->check(CLI::Range(0.05, 600.0))
+      ->capture_default_str();
+  c->add_option("--seed", args->seed, "Seed: the same seed writes the same bytes")
+      ->capture_default_str();
   c->add_option("--out", args->out, "Capture to write (pcap)")->required();
   c->add_option("--truth", args->truth, "Ground truth to write (default: OUT.gt.tum)");
   c->callback([args] {

@@ -17,7 +17,8 @@ synthetic::StreamConfig slotted(synthetic::StreamConfig c) {
 }  // namespace
 
 SyntheticPacketStream::SyntheticPacketStream(synthetic::StreamConfig stream,
-                                             synthetic::Trajectory trajectory, driver::DataType type)
+                                             synthetic::Trajectory trajectory,
+                                             driver::DataType type)
     : stream_(slotted(std::move(stream)), std::move(trajectory)), type_(type), per_packet_(0) {
   const auto& layout = driver::layout_of(type);
   if (layout.format == driver::PointFormat::cartesian && layout.returns_per_record == 1 &&

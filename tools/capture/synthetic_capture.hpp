@@ -18,8 +18,8 @@ struct SyntheticCaptureSpec {
   synthetic::Trajectory trajectory;
   double seconds = 2.0;
   driver::DataType data_type = driver::DataType::extended_cartesian;  // Horizon's default
-  std::uint32_t device_ip = 0x7F000002;  // 127.0.0.2
-  std::uint32_t host_ip = 0x7F000001;    // 127.0.0.1
+  std::uint32_t device_ip = 0x7F000002;                               // 127.0.0.2
+  std::uint32_t host_ip = 0x7F000001;                                 // 127.0.0.1
   std::uint16_t device_port = 60001;
   std::uint16_t data_port = 56001;
   std::int64_t capture_t0_ns = 1'767'225'600'000'000'000;  // host clock of the first record

@@ -49,7 +49,8 @@ std::span<const core::Point> SyntheticStream::next_scan() {
   };
   const auto stamp = [&] {
     if (c_.slotted) {
-      return next_slot < slot_order_.size() ? slot_time(slot_order_[next_slot++]) : core::TimeNs{-1};
+      return next_slot < slot_order_.size() ? slot_time(slot_order_[next_slot++])
+                                            : core::TimeNs{-1};
     }
     return begin + static_cast<core::TimeNs>(unit(rng_) * static_cast<double>(period_ns));
   };
@@ -91,7 +92,8 @@ std::span<const core::Point> SyntheticStream::next_scan() {
     if (t < 0) break;
     if (unit(rng_) < c_.invalid_fraction) {
       const float nan = std::numeric_limits<float>::quiet_NaN();
-      points_.push_back(unit(rng_) < 0.5 ? Point{nan, 0.0F, 0.0F, 0, 0, t} : Point{0, 0, 0, 0, 0, t});
+      points_.push_back(unit(rng_) < 0.5 ? Point{nan, 0.0F, 0.0F, 0, 0, t}
+                                         : Point{0, 0, 0, 0, 0, t});
       continue;
     }
     if (i % 2 == 0) {

@@ -24,14 +24,14 @@ Trajectory straight(const Eigen::Vector3d& start, const Eigen::Vector3d& velocit
 
 struct StreamConfig {
   double scan_period_s = 0.01;
-  int background_points = 2400;  // per scan, on a ground plane and far walls
-  double uav_size_m = 0.4;       // diameter of the UAV's disc of points
-  double points_at_4m = 40.0;    // N_4, points on the UAV per scan at 4 m
-  double noise_m = 0.02;         // isotropic point noise (1 sigma)
+  int background_points = 2400;          // per scan, on a ground plane and far walls
+  double uav_size_m = 0.4;               // diameter of the UAV's disc of points
+  double points_at_4m = 40.0;            // N_4, points on the UAV per scan at 4 m
+  double noise_m = 0.02;                 // isotropic point noise (1 sigma)
   std::vector<Eigen::Vector3d> clutter;  // centres of static clutter blobs
   double clutter_radius_m = 0.15;
-  int clutter_points = 20;                           // per blob per scan
-  std::vector<std::pair<double, double>> hidden;     // [from, to) seconds with no UAV points
+  int clutter_points = 20;                        // per blob per scan
+  std::vector<std::pair<double, double>> hidden;  // [from, to) seconds with no UAV points
   double invalid_fraction = 0.0;  // share of background replaced by NaN or (0,0,0) points
   // Slotted: every scan holds exactly `slots` points in time order, one per firing slot of
   // period / slots (the Horizon: 2,400 per 10 ms, 4.167 us apart), unused slots as (0,0,0), so

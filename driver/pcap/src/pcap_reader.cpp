@@ -5,8 +5,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <vector>
 #include <filesystem>
+#include <vector>
 
 namespace uavtrack::driver {
 

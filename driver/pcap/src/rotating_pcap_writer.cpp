@@ -37,10 +37,11 @@ bool RotatingPcapWriter::open_next() {
 
 bool RotatingPcapWriter::write(std::int64_t t_ns, const UdpDatagram& d) {
   if (!ok()) return false;
-  const bool too_big = policy_.max_bytes > 0 && writer_->records() > 0 &&
-                       writer_->bytes_written() + 16 + kUdpFrameOverhead + d.payload.size() >
-                           policy_.max_bytes;
-  const bool too_old = policy_.max_age_ns > 0 && opened_ns_ >= 0 && t_ns - opened_ns_ >= policy_.max_age_ns;
+  const bool too_big =
+      policy_.max_bytes > 0 && writer_->records() > 0 &&
+      writer_->bytes_written() + 16 + kUdpFrameOverhead + d.payload.size() > policy_.max_bytes;
+  const bool too_old =
+      policy_.max_age_ns > 0 && opened_ns_ >= 0 && t_ns - opened_ns_ >= policy_.max_age_ns;
   if ((too_big || too_old) && !open_next()) return false;
   if (opened_ns_ < 0) opened_ns_ = t_ns;
   if (!writer_->write(t_ns, d)) return false;

@@ -40,8 +40,8 @@ struct DualTrackerConfig {
   double search_sigma = 2.0;         // radius grows by this many sigmas of position uncertainty
   double max_search_radius_m = 1.0;  // ... up to this
   bool motion_compensated_search = true;
-  bool lag_compensation = true;  // measurement observes the track tau seconds before the scan
-  int min_points = 2;            // fewer gathered points: no measurement
+  bool lag_compensation = true;      // measurement observes the track tau seconds before the scan
+  int min_points = 2;                // fewer gathered points: no measurement
   double gate_probability = 0.9999;  // chi-square (3 dof) gate of the measurement
   double lost_after_s = 1.0;         // no measurement for this long: the track is lost
   double cell_size_m = 0.5;          // voxel size of the per-scan index
@@ -51,6 +51,9 @@ struct DualTrackerConfig {
   // track was when it arrived, so max_search_radius_m + 2 m (velocity error over the window);
   // without, the UAV's motion over the dense window is added (10 m/s * 0.5 s).
   double index_radius_m = 0.0;
+  // A scan this much older than the previous one means the sensor clock restarted (reboot): the
+  // window is emptied and the track continues on the new clock. Less: the scan is rejected.
+  double clock_reset_s = 1.0;
   WeightingConfig weighting;
   MeasurementNoiseConfig noise;
   ProcessNoise process;
@@ -66,6 +69,7 @@ DualTrackerConfig baseline_config(int scans, MotionModel model = MotionModel::kf
 struct TrackerCounters {
   std::uint64_t scans = 0;
   std::uint64_t scans_rejected = 0;  // older than (or as old as) the previous scan
+  std::uint64_t clock_resets = 0;    // scans far older than the previous: a restarted clock
   std::uint64_t gated_out = 0;       // measurements refused by the gate (either estimator)
   std::uint64_t tracks_started = 0;
   std::uint64_t tracks_lost = 0;

@@ -44,7 +44,9 @@ Fused<N> fuse_ici(const Eigen::Matrix<double, N, 1>& xa, const Eigen::Matrix<dou
                   const Eigen::Matrix<double, N, 1>& xb, const Eigen::Matrix<double, N, N>& Pb) {
   using Mat = Eigen::Matrix<double, N, N>;
   const Mat Pa_inv = detail::spd_inverse<N>(Pa), Pb_inv = detail::spd_inverse<N>(Pb);
-  const auto trace_at = [&](double w) { return ici_covariance<N>(Pa_inv, Pb_inv, Pa, Pb, w).trace(); };
+  const auto trace_at = [&](double w) {
+    return ici_covariance<N>(Pa_inv, Pb_inv, Pa, Pb, w).trace();
+  };
   std::uintmax_t iterations = 60;
   // 16 bits: omega to about 2e-5, well below what changes the fused estimate.
   const auto [w_inner, trace_inner] =
@@ -73,8 +75,7 @@ Fused<N> fuse_mean(const Eigen::Matrix<double, N, 1>& xa, const Eigen::Matrix<do
 
 // Ablation: the covariance-weighted mean, exact only for independent errors.
 template <int N>
-Fused<N> fuse_weighted(const Eigen::Matrix<double, N, 1>& xa,
-                       const Eigen::Matrix<double, N, N>& Pa,
+Fused<N> fuse_weighted(const Eigen::Matrix<double, N, 1>& xa, const Eigen::Matrix<double, N, N>& Pa,
                        const Eigen::Matrix<double, N, 1>& xb,
                        const Eigen::Matrix<double, N, N>& Pb) {
   using Mat = Eigen::Matrix<double, N, N>;

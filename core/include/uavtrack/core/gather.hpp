@@ -1,5 +1,6 @@
 #pragma once
-// Gathering step of one tracker: the points of its window near the predicted track, weighted by age.
+// Gathering step of one tracker: the points of its window near the predicted track, weighted by
+// age.
 
 #include <Eigen/Core>
 

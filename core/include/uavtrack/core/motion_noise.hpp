@@ -1,5 +1,6 @@
 #pragma once
-// Parameters shared by the motion models: process-noise densities and the uncertainty of a new track.
+// Parameters shared by the motion models: process-noise densities and the uncertainty of a new
+// track.
 
 #include <string>
 

@@ -37,7 +37,9 @@ class ScanGrid {
   };
 
   static std::uint64_t pack(std::int64_t ix, std::int64_t iy, std::int64_t iz);
-  std::int64_t index_of(double v) const { return static_cast<std::int64_t>(std::floor(v * inv_cell_)); }
+  std::int64_t index_of(double v) const {
+    return static_cast<std::int64_t>(std::floor(v * inv_cell_));
+  }
   const Cell* find(std::uint64_t key) const;
   Cell& find_or_insert(std::uint64_t key);
 

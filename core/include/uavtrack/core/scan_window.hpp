@@ -13,9 +13,9 @@
 namespace uavtrack::core {
 
 struct PointCounters {
-  std::uint64_t accepted = 0;   // indexed
-  std::uint64_t non_finite = 0;  // NaN or inf coordinates
-  std::uint64_t no_return = 0;   // (0,0,0): the sensor saw nothing
+  std::uint64_t accepted = 0;        // indexed
+  std::uint64_t non_finite = 0;      // NaN or inf coordinates
+  std::uint64_t no_return = 0;       // (0,0,0): the sensor saw nothing
   std::uint64_t outside_region = 0;  // valid, but too far from the track to be searched
 };
 

@@ -20,9 +20,9 @@ struct TimedPosition {
 std::optional<Eigen::Vector3d> interpolate(std::span<const TimedPosition> truth, TimeNs t);
 
 struct ErrorRule {
-  double divergence_m = 1.0;       // any error above this: diverged
-  double min_completeness = 0.9;   // states for less than this share of the truth's span: incomplete
-  double state_period_s = 0.01;    // one state expected per scan
+  double divergence_m = 1.0;      // any error above this: diverged
+  double min_completeness = 0.9;  // states for less than this share of the truth's span: incomplete
+  double state_period_s = 0.01;   // one state expected per scan
 };
 std::string describe(const ErrorRule& r);
 

@@ -15,12 +15,12 @@ struct WindowRange {
 ConfigErrors validate(const WindowRange& r, const std::string& prefix, int capacity);
 
 struct WindowPolicyConfig {
-  double points_at_4m = 40.0;     // N_4: points on the UAV in one scan at 4 m
-  double min_points = 4.0;        // the window must still hold this many points at d_max
-  double uav_size_m = 0.4;        // largest dimension of the UAV
-  double max_blur_fraction = 0.5; // motion over the window at most this fraction of the UAV size
+  double points_at_4m = 40.0;      // N_4: points on the UAV in one scan at 4 m
+  double min_points = 4.0;         // the window must still hold this many points at d_max
+  double uav_size_m = 0.4;         // largest dimension of the UAV
+  double max_blur_fraction = 0.5;  // motion over the window at most this fraction of the UAV size
   double scan_period_s = 0.01;
-  bool speed_term = true;         // false: distance only, as in the paper's Eq. 4
+  bool speed_term = true;  // false: distance only, as in the paper's Eq. 4
 };
 ConfigErrors validate(const WindowPolicyConfig& c, const std::string& prefix = "window_policy");
 

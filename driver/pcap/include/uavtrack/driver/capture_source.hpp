@@ -13,13 +13,13 @@
 namespace uavtrack::driver {
 
 struct CaptureFilter {
-  std::uint16_t data_port = 56001;           // destination port of point data
-  std::optional<std::uint32_t> source_ip;    // host byte order
+  std::uint16_t data_port = 56001;         // destination port of point data
+  std::optional<std::uint32_t> source_ip;  // host byte order
 };
 
 struct CaptureCounters {
   std::uint64_t records = 0;
-  std::uint64_t datagrams = 0;  // passed the filter
+  std::uint64_t datagrams = 0;                                  // passed the filter
   std::array<std::uint64_t, kFrameSkipCount> skipped_frames{};  // by FrameSkip
   std::uint64_t other_port = 0;
   std::uint64_t other_source = 0;

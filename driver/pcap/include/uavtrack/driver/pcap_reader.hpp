@@ -10,8 +10,8 @@
 namespace uavtrack::driver {
 
 struct PcapRecord {
-  std::int64_t t_ns = 0;          // capture time, ns since the epoch
-  std::uint64_t index = 0;        // 1 for the first record
+  std::int64_t t_ns = 0;    // capture time, ns since the epoch
+  std::uint64_t index = 0;  // 1 for the first record
   std::uint32_t original_length = 0;
   std::span<const std::uint8_t> bytes{};  // valid until the next call to next()
 };

@@ -11,8 +11,8 @@
 namespace uavtrack::driver {
 
 struct RotationPolicy {
-  std::uint64_t max_bytes = 0;     // 0: no size limit
-  std::int64_t max_age_ns = 0;     // 0: no time limit (capture-time age of the file)
+  std::uint64_t max_bytes = 0;  // 0: no size limit
+  std::int64_t max_age_ns = 0;  // 0: no time limit (capture-time age of the file)
 };
 
 class RotatingPcapWriter {

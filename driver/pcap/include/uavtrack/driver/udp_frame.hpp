@@ -12,26 +12,26 @@ namespace uavtrack::driver {
 
 // Link-layer header types as libpcap's pcap_datalink() reports them.
 enum class LinkType : int {
-  bsd_loopback = 0,  // DLT_NULL: 4-byte address family in host byte order
-  ethernet = 1,      // DLT_EN10MB, with any number of 802.1Q / 802.1ad tags
-  raw = 12,          // DLT_RAW (LINKTYPE_RAW 101 in files): the IP header first
-  raw_alt = 14,      // DLT_RAW on some BSDs
+  bsd_loopback = 0,    // DLT_NULL: 4-byte address family in host byte order
+  ethernet = 1,        // DLT_EN10MB, with any number of 802.1Q / 802.1ad tags
+  raw = 12,            // DLT_RAW (LINKTYPE_RAW 101 in files): the IP header first
+  raw_alt = 14,        // DLT_RAW on some BSDs
   openbsd_loop = 108,  // DLT_LOOP: address family in network byte order
-  linux_sll = 113,   // Linux cooked capture v1
-  ipv4 = 228,        // DLT_IPV4
-  linux_sll2 = 276,  // Linux cooked capture v2
+  linux_sll = 113,     // Linux cooked capture v1
+  ipv4 = 228,          // DLT_IPV4
+  linux_sll2 = 276,    // Linux cooked capture v2
 };
 
 bool is_supported(int link_type);
 
 // Why a frame holds no datagram for us.
 enum class FrameSkip {
-  truncated,      // shorter than its headers say
-  not_ipv4,       // ARP, IPv6 and other network protocols
-  bad_ip_header,  // version, header length or total length inconsistent
-  ip_fragment,    // a fragment of a larger datagram (not reassembled)
-  not_udp,        // TCP, ICMP and other transport protocols
-  bad_udp_length, // UDP length field inconsistent with the IP packet
+  truncated,       // shorter than its headers say
+  not_ipv4,        // ARP, IPv6 and other network protocols
+  bad_ip_header,   // version, header length or total length inconsistent
+  ip_fragment,     // a fragment of a larger datagram (not reassembled)
+  not_udp,         // TCP, ICMP and other transport protocols
+  bad_udp_length,  // UDP length field inconsistent with the IP packet
   unsupported_link,
 };
 inline constexpr int kFrameSkipCount = 7;

@@ -1,6 +1,7 @@
 #pragma once
 // A PacketFeed that sends the point packets of a capture, in order, as the emulator asks for them
-// (IMU packets of the capture are left out: the emulator makes its own at its rate).
+// (IMU packets of the capture are left out: the emulator makes its own at its rate). Looping, each
+// pass is shifted in time so that the device clock keeps counting.
 
 #include <string>
 
@@ -20,7 +21,13 @@ class CapturePacketFeed final : public PacketFeed {
   bool finished() const { return finished_; }
 
  private:
+  void shift_time(const PacketHeader& header, std::span<std::uint8_t> packet);
+  static constexpr std::int64_t kLoopGapNs = 400'000;  // one Horizon packet
+
   std::string path_;
+  std::int64_t offset_ns_ = 0;  // added to the capture's times, one capture span per pass
+  std::int64_t first_ns_ = 0, last_ns_ = 0;
+  bool have_first_ = false;
   CaptureFilter filter_;
   bool loop_;
   std::unique_ptr<CaptureSource> source_;
