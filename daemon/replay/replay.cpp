@@ -38,7 +38,10 @@ namespace {
 
 class Progress {
  public:
-  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO) == 1) {}
+  explicit Progress(bool enabled)
+      : enabled_(enabled),
+        tty_(isatty(STDERR_FILENO) == 1),
+        last_(std::chrono::steady_clock::now()) {}
   void update(double fraction, double elapsed_s) {
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -60,7 +63,7 @@ class Progress {
 
  private:
   bool enabled_, tty_, drew_ = false;
-  std::chrono::steady_clock::time_point last_{};
+  std::chrono::steady_clock::time_point last_;  // the first line comes after one period
 };
 
 }  // namespace
