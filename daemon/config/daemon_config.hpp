@@ -29,7 +29,11 @@ struct DeviceSettings {
   double data_timeout_s = 1.0;       // streaming and no data this long: device lost
 };
 
-enum class InitMode { command, position, detect };
+enum class InitMode : std::uint8_t {
+  command = 0,
+  position = 1,
+  detect = 2
+};  // = track_command_t.INIT_*
 const char* to_string(InitMode mode);
 
 struct TrackSettings {

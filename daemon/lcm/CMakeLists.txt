@@ -8,6 +8,6 @@ add_library(uavtrack_lcm STATIC
   status_message.cpp
 )
 target_include_directories(uavtrack_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavtrack_lcm PUBLIC uavtrack_lcmtypes uavtrack_pipeline uavtrack_driver_codec
+target_link_libraries(uavtrack_lcm PUBLIC uavtrack_lcmtypes uavtrack_pipeline uavtrack_config uavtrack_driver_codec
                                           Eigen3::Eigen Threads::Threads)
 uavtrack_warnings(uavtrack_lcm)

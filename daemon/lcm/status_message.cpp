@@ -11,18 +11,6 @@
 
 namespace uavtrack::lcm_io {
 
-const char* to_string(InitMode mode) {
-  switch (mode) {
-    case InitMode::command:
-      return "command";
-    case InitMode::position:
-      return "position";
-    case InitMode::detect:
-      return "detect";
-  }
-  return "unknown";
-}
-
 namespace {
 
 std::int64_t to_i64(std::uint64_t v) {

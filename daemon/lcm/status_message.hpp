@@ -7,6 +7,7 @@
 #include <uavtrack/tracker_status_t.hpp>
 #include <vector>
 
+#include "daemon_config.hpp"
 #include "tracking_pipeline.hpp"
 #include "uavtrack/core/track_state.hpp"
 
@@ -16,8 +17,8 @@ namespace uavtrack::lcm_io {
 enum class DeviceState : std::uint8_t { searching = 0, connecting = 1, streaming = 2, lost = 3 };
 
 // How the next track starts; values of track_command_t.INIT_*.
-enum class InitMode : std::uint8_t { command = 0, position = 1, detect = 2 };
-const char* to_string(InitMode mode);
+// The configuration's; its values are those of track_command_t.INIT_* (a test checks).
+using config::InitMode;
 
 struct ReasonCount {
   std::string reason;

@@ -51,18 +51,6 @@ driver::DeviceSessionConfig session_config(const config::DeviceSettings& d) {
   return c;
 }
 
-lcm_io::InitMode to_lcm(config::InitMode m) {
-  switch (m) {
-    case config::InitMode::position:
-      return lcm_io::InitMode::position;
-    case config::InitMode::detect:
-      return lcm_io::InitMode::detect;
-    case config::InitMode::command:
-      break;
-  }
-  return lcm_io::InitMode::command;
-}
-
 std::string describe_device(const driver::SessionSnapshot& s) {
   switch (s.state) {
     case driver::SessionState::searching:
@@ -117,7 +105,7 @@ int run(const config::ConfigArgs& args) {
   pipeline::TrackingPipeline pipe(pc, {&state_publisher, &heartbeat});
 
   std::mutex mode_mutex;
-  lcm_io::InitMode init_mode = to_lcm(cfg.track.init_mode);
+  config::InitMode init_mode = cfg.track.init_mode;
   if (cfg.track.init_mode == config::InitMode::position && cfg.track.start_position)
     pipe.command_start(*cfg.track.start_position, cfg.track.start_velocity);
 
@@ -141,7 +129,7 @@ int run(const config::ConfigArgs& args) {
           case lcm_io::Command::Kind::set_init_mode: {
             const std::lock_guard lock(mode_mutex);
             init_mode = c.init_mode;
-            spdlog::info("command: initialisation mode {}", lcm_io::to_string(c.init_mode));
+            spdlog::info("command: initialisation mode {}", config::to_string(c.init_mode));
             break;
           }
         }
