@@ -20,6 +20,7 @@ uavtrack_warnings(uavtrack_driver_codec)
 find_package(Threads REQUIRED)
 add_library(uavtrack_driver STATIC
   src/asio_udp.cpp
+  src/datagram_batch.cpp
   src/device_session.cpp
   src/discovery.cpp
   src/session_logic.cpp

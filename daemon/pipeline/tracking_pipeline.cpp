@@ -1,5 +1,6 @@
 #include "tracking_pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace uavtrack::pipeline {
@@ -31,6 +32,7 @@ TrackingPipeline::TrackingPipeline(const PipelineConfig& config, std::vector<Sta
       assembler_(config.scan),
       ring_(config.ring_blocks),
       commands_(64),
+      wake_backlog_(std::max<std::size_t>(1, config.ring_blocks / 8)),
       detection_(std::make_unique<DetectionStage>(config.detection)),
       auto_init_(config.detection.enabled) {}
 
@@ -59,7 +61,13 @@ void TrackingPipeline::push_datagram(std::span<const std::uint8_t> payload,
   const auto waiting = static_cast<std::uint64_t>(ring_.read_available());
   if (waiting > ring_high_water_.load(std::memory_order_relaxed))
     ring_high_water_.store(waiting, std::memory_order_relaxed);
-  wake();
+  // The tracker thread is woken only when this block may close a scan (its last point lies in a
+  // later period than the previous block's) or when the ring fills up: about once per scan instead
+  // of once per datagram. The blocks in between wait in the ring; nothing else needs them sooner.
+  if (staging_.count == 0) return;
+  const std::int64_t period = staging_.points[staging_.count - 1].t_ns / c_.scan.period_ns;
+  if (period != last_pushed_period_ || waiting >= wake_backlog_) wake();
+  last_pushed_period_ = period;
 }
 
 void TrackingPipeline::command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v,

@@ -93,7 +93,9 @@ class TrackingPipeline {
   std::atomic<bool> finishing_{false};
   std::atomic<bool> stopping_{false};
   std::thread thread_;
-  PointBlock staging_;  // ingest thread: decode target
+  PointBlock staging_;                   // ingest thread: decode target
+  std::int64_t last_pushed_period_ = 0;  // ingest thread: scan period of the last block's end
+  std::size_t wake_backlog_;             // this many waiting blocks wake the tracker regardless
 
   std::unique_ptr<DetectionStage> detection_;  // null when automatic initialisation is off
   std::atomic<bool> auto_init_{false};

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "uavtrack/driver/detail/asio_udp.hpp"
+#include "uavtrack/driver/detail/datagram_batch.hpp"
 
 namespace uavtrack::driver {
 
@@ -101,34 +102,38 @@ struct DeviceSession::Impl {
         });
   }
 
+  // Waits for the data socket to be readable, then reads every datagram waiting in batches.
   void read_data() {
-    data_socket.async_receive_from(
-        asio::buffer(data_buf), data_from, [this](boost::system::error_code ec, std::size_t n) {
-          if (ec == asio::error::operation_aborted || !data_socket.is_open()) return;
-          if (!ec) {
-            DataResult r;
-            bool have_events = false;
-            {
-              const std::lock_guard lock(mutex);
-              r = logic.on_data_datagram(SteadyClock::now(), detail::from_asio(data_from),
-                                         std::span<const std::uint8_t>(data_buf.data(), n), points);
-              have_events = logic.has_events();
-            }
-            // Malformed datagrams from the device go on too: the recorder keeps what came, and
-            // the pipeline's decoder counts them as replay does.
-            if (r.verdict != DataVerdict::foreign && callbacks.on_datagram) {
-              callbacks.on_datagram(std::span<const std::uint8_t>(data_buf.data(), n),
-                                    detail::from_asio(data_from));
-            }
-            if (r.verdict == DataVerdict::points && callbacks.on_points) {
-              callbacks.on_points(r.points, points.first(r.points.point_count));
-            } else if (r.verdict == DataVerdict::imu && callbacks.on_imu) {
-              callbacks.on_imu(r.imu);
-            }
-            if (have_events) flush_events();
-          }
-          read_data();
-        });
+    data_socket.async_wait(udp::socket::wait_read, [this](boost::system::error_code ec) {
+      if (ec == asio::error::operation_aborted || !data_socket.is_open()) return;
+      if (!ec) {
+        data_batch.drain(data_socket.native_handle(),
+                         [this](std::span<const std::uint8_t> datagram, const Endpoint& from) {
+                           on_data(datagram, from);
+                         });
+      }
+      read_data();
+    });
+  }
+
+  void on_data(std::span<const std::uint8_t> datagram, const Endpoint& from) {
+    DataResult r;
+    bool have_events = false;
+    {
+      const std::lock_guard lock(mutex);
+      r = logic.on_data_datagram(SteadyClock::now(), from, datagram, points);
+      have_events = logic.has_events();
+    }
+    // Malformed datagrams from the device go on too: the recorder keeps what came, and the
+    // pipeline's decoder counts them as replay does.
+    if (r.verdict != DataVerdict::foreign && callbacks.on_datagram)
+      callbacks.on_datagram(datagram, from);
+    if (r.verdict == DataVerdict::points && callbacks.on_points) {
+      callbacks.on_points(r.points, points.first(r.points.point_count));
+    } else if (r.verdict == DataVerdict::imu && callbacks.on_imu) {
+      callbacks.on_imu(r.imu);
+    }
+    if (have_events) flush_events();
   }
 
   void arm_timer() {
@@ -157,10 +162,9 @@ struct DeviceSession::Impl {
   std::span<core::Point> points;
   std::array<std::uint8_t, 2048> broadcast_buf{};
   std::array<std::uint8_t, 2048> cmd_buf{};
-  std::array<std::uint8_t, 2048> data_buf{};
+  detail::DatagramBatch data_batch;
   udp::endpoint broadcast_from;
   udp::endpoint cmd_from;
-  udp::endpoint data_from;
   mutable std::mutex mutex;
   SessionLogic logic;
   std::uint16_t bound_broadcast_port = 0;

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "synthetic_capture.hpp"
@@ -11,6 +14,26 @@ namespace {
 struct Collect final : pipeline::StateSink {
   std::vector<pipeline::PublishedState> states;
   void on_state(const pipeline::PublishedState& s) override { states.push_back(s); }
+};
+
+// A sink read from the test thread while the tracker thread writes it.
+struct Count final : pipeline::StateSink {
+  mutable std::mutex m;
+  std::size_t n = 0;
+  void on_state(const pipeline::PublishedState&) override {
+    const std::lock_guard lock(m);
+    ++n;
+  }
+  std::size_t get() const {
+    const std::lock_guard lock(m);
+    return n;
+  }
+  // Waits up to 5 s for `want` states; returns the count then.
+  std::size_t wait_for(std::size_t want) const {
+    for (int i = 0; i < 500 && get() < want; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return get();
+  }
 };
 
 const Eigen::Vector3d kStart(14.0, 0.0, 1.5);
@@ -98,4 +121,23 @@ TEST_CASE("live mode: a full ring drops and counts, never blocks, commands reach
   p.finish();
   REQUIRE_FALSE(sink.states.empty());
   for (const auto& s : sink.states) CHECK(s.state.status == core::TrackStatus::waiting);
+}
+
+TEST_CASE("live mode: a scan's state comes when the datagram that closes it arrives") {
+  // The tracker thread is woken once per scan, not per datagram; this checks that the wake-up
+  // still comes with the first datagram of the next scan, without finish() or more traffic.
+  const auto packets = circle_packets(24);  // 25 packets per 10 ms scan
+  pipeline::PipelineConfig config;
+  Count sink;
+  pipeline::TrackingPipeline p(config, {&sink});
+  p.start();
+  for (int i = 0; i < 50; ++i) p.push_datagram(packets[static_cast<std::size_t>(i)], 1);
+  CHECK(sink.wait_for(1) == 1);  // scan 0, closed by packet 25; scan 1 is still open
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(sink.get() == 1);
+  p.push_datagram(packets[50], 1);
+  CHECK(sink.wait_for(2) == 2);
+  for (int i = 51; i < 100; ++i) p.push_datagram(packets[static_cast<std::size_t>(i)], 1);
+  CHECK(sink.wait_for(3) == 3);
+  p.stop();
 }

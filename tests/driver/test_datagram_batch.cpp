@@ -1,0 +1,89 @@
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <vector>
+
+#include "uavtrack/driver/detail/datagram_batch.hpp"
+
+using uavtrack::driver::Endpoint;
+using uavtrack::driver::detail::DatagramBatch;
+
+namespace {
+// A UDP socket bound to 127.0.0.1 on a port the kernel picks.
+struct LoopbackSocket {
+  int fd = -1;
+  std::uint16_t port = 0;
+  LoopbackSocket() {
+    fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    REQUIRE(fd >= 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    socklen_t n = sizeof a;
+    REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0);
+    port = ntohs(a.sin_port);
+  }
+  ~LoopbackSocket() { ::close(fd); }
+  void send_to(const LoopbackSocket& to, const std::vector<std::uint8_t>& bytes) const {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(to.port);
+    REQUIRE(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&a),
+                     sizeof a) == static_cast<ssize_t>(bytes.size()));
+  }
+};
+
+struct Received {
+  std::vector<std::vector<std::uint8_t>> payloads;
+  std::vector<Endpoint> from;
+};
+
+std::size_t drain(DatagramBatch& batch, const LoopbackSocket& s, Received& r) {
+  return batch.drain(s.fd, [&](std::span<const std::uint8_t> d, const Endpoint& e) {
+    r.payloads.emplace_back(d.begin(), d.end());
+    r.from.push_back(e);
+  });
+}
+}  // namespace
+
+TEST_CASE("an empty socket gives no datagram and does not block") {
+  LoopbackSocket rx;
+  DatagramBatch batch;
+  Received r;
+  CHECK(drain(batch, rx, r) == 0);
+  CHECK(r.payloads.empty());
+}
+
+TEST_CASE("every waiting datagram is read, in order, over several batches, with its sender") {
+  LoopbackSocket rx, tx;
+  const std::size_t n = 3 * DatagramBatch::kBatch + 5;  // three full batches and a part
+  for (std::size_t i = 0; i < n; ++i)
+    tx.send_to(rx, std::vector<std::uint8_t>(100 + i, static_cast<std::uint8_t>(i)));
+  DatagramBatch batch;
+  Received r;
+  REQUIRE(drain(batch, rx, r) == n);
+  for (std::size_t i = 0; i < n; ++i) {
+    REQUIRE(r.payloads[i].size() == 100 + i);
+    CHECK(r.payloads[i].front() == static_cast<std::uint8_t>(i));
+    CHECK(r.payloads[i].back() == static_cast<std::uint8_t>(i));
+    CHECK(r.from[i] == Endpoint{{127, 0, 0, 1}, tx.port});
+  }
+  CHECK(drain(batch, rx, r) == 0);  // and nothing is left
+}
+
+TEST_CASE("a datagram longer than the buffer arrives cut, and the next one whole") {
+  LoopbackSocket rx, tx;
+  tx.send_to(rx, std::vector<std::uint8_t>(DatagramBatch::kMaxDatagram + 500, 7));
+  tx.send_to(rx, std::vector<std::uint8_t>(10, 8));
+  DatagramBatch batch;
+  Received r;
+  REQUIRE(drain(batch, rx, r) == 2);
+  CHECK(r.payloads[0].size() == DatagramBatch::kMaxDatagram);
+  CHECK(r.payloads[1] == std::vector<std::uint8_t>(10, 8));
+}
