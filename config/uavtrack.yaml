@@ -173,12 +173,13 @@ detect:
     tolerance_m: 0.2
     min_points: 8
   # A cluster is the UAV when its largest extent is in [min_size_m, max_size_m], its vertical
-  # extent at most max_height_m, and its lowest point min_clearance_m above the ground (m).
+  # extent at most max_height_m, and its lowest point min_clearance_m above the ground (m; the
+  # sizes [0, 10], min_clearance_m [0, 100]).
   uav:
     min_size_m: 0.1
     max_size_m: 1.0
     max_height_m: 0.6
-    min_clearance_m: 0.5
+    min_clearance_m: 0.3
   builtin:
     # Voxel size of the background model, m [0.05, 5].
     voxel_m: 0.25
@@ -188,6 +189,17 @@ detect:
     static_fraction: 0.3
     # Consecutive images that must show the same candidate before a track starts [1, 100].
     confirm_images: 2
+    # A cluster whose connected voxels (0.2 m, 26 neighbours) reach higher than this is part of a
+    # taller object, e.g. the torso of a person too far away to be sampled densely, m
+    # [uav.max_height_m, 10].
+    max_group_height_m: 1.2
+    # When an image holds no candidate: the points of all small groups are clustered again with
+    # this wider tolerance, m (0: off, else [cluster.tolerance_m, 5]), so that a fast UAV's few
+    # returns, spread along its path and broken into fragments, form one cluster; it is taken
+    # when it moves at least streak_min_speed_mps (m/s [0.1, 100]) and its motion-compensated
+    # size fits uav.
+    streak_tolerance_m: 0.6
+    streak_min_speed_mps: 3.0
   # The detector: builtin (needs no model) or yolo (YOLOv5 with your own ONNX model; none ships).
   detector: builtin
   # detector yolo: a YOLOv5 ONNX export with one output of 1 x N x (5 + classes). The range

@@ -11,7 +11,10 @@ function(uavtrack_add_test name source)
   target_link_libraries(${name} PRIVATE uavtrack_catch_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   uavtrack_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  # A test name that does not match itself as a filter (a ';' in it) fails instead of running
+  # nothing and passing. (This Catch2 takes one --warn; NoAssertions is checked by running the
+  # executables with --warn NoAssertions.)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests)
 endfunction()
 
 add_subdirectory(core)

@@ -405,6 +405,12 @@ std::vector<Field> make_schema() {
   f.push_back(
       integer("detect.builtin.confirm_images", UT_FIELD(detect.builtin.confirm_images), 1, 100));
   f.push_back(
+      number("detect.builtin.max_group_height_m", UT_FIELD(detect.builtin.max_group_height_m)));
+  f.push_back(
+      number("detect.builtin.streak_tolerance_m", UT_FIELD(detect.builtin.streak_tolerance_m)));
+  f.push_back(
+      number("detect.builtin.streak_min_speed_mps", UT_FIELD(detect.builtin.streak_min_speed_mps)));
+  f.push_back(
       choice<DetectorKind>("detect.detector", UT_FIELD(detect.detector),
                            {{"builtin", DetectorKind::builtin}, {"yolo", DetectorKind::yolo}}));
   f.push_back(text("detect.yolo.model_path", UT_FIELD(detect.yolo.model_path),

@@ -3,17 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
+#include <utility>
+
+#include "voxel_index.hpp"
+#include "voxel_key.hpp"
 
 namespace uavtrack::detect {
-
-namespace {
-std::uint64_t cell_key(int x, int y, int z) {
-  // 21 bits per axis, offset so that negative cells stay distinct.
-  const auto k = [](int a) { return static_cast<std::uint64_t>(a + (1 << 20)) & 0x1FFFFFU; };
-  return (k(x) << 42) | (k(y) << 21) | k(z);
-}
-}  // namespace
 
 core::ConfigErrors validate(const ClusterConfig& c) {
   core::ConfigErrors e;
@@ -34,15 +29,45 @@ std::vector<Cluster> euclidean_clusters(std::span<const Eigen::Vector3f> points,
                                         const ClusterConfig& config) {
   const auto inv = static_cast<float>(1.0 / config.tolerance_m);
   const auto tol2 = static_cast<float>(config.tolerance_m * config.tolerance_m);
-  // Cells of the tolerance's size: neighbours of a point lie in its 27 surrounding cells.
-  std::vector<std::array<int, 3>> cell(points.size());
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  grid.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  // Cells of the tolerance's size: neighbours of a point lie in its 27 surrounding cells. The
+  // points of cell c are order[start[c], start[c + 1]).
+  const std::size_t n = points.size();
+  std::vector<std::array<int, 3>> cell(n);
+  std::vector<std::uint32_t> cell_of_point(n), start, order(n);
+  VoxelIndex cells;
+  cells.reset(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& p = points[i];
     cell[i] = {static_cast<int>(std::floor(p.x() * inv)), static_cast<int>(std::floor(p.y() * inv)),
                static_cast<int>(std::floor(p.z() * inv))};
-    grid[cell_key(cell[i][0], cell[i][1], cell[i][2])].push_back(static_cast<std::uint32_t>(i));
+    const auto [c, added] = cells.insert(voxel_key::pack(cell[i][0], cell[i][1], cell[i][2]),
+                                         static_cast<std::uint32_t>(start.size()));
+    if (added) start.push_back(0);
+    ++start[c];
+    cell_of_point[i] = c;
+  }
+  std::uint32_t sum = 0;
+  for (std::uint32_t& s : start) sum += std::exchange(s, sum);
+  start.push_back(sum);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      order[fill[cell_of_point[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  // Each cell's occupied neighbour cells (itself included), looked up once per cell.
+  const std::size_t cell_count = start.size() - 1;
+  std::vector<std::uint32_t> near_start(cell_count + 1, 0), near;
+  std::vector<std::array<int, 3>> cell_at(cell_count);
+  for (std::size_t i = 0; i < n; ++i) cell_at[cell_of_point[i]] = cell[i];
+  for (std::size_t k = 0; k < cell_count; ++k) {
+    const auto& c = cell_at[k];
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const std::uint32_t m = cells.find(voxel_key::pack(c[0] + dx, c[1] + dy, c[2] + dz));
+          if (m != VoxelIndex::kNone) near.push_back(m);
+        }
+    near_start[k + 1] = static_cast<std::uint32_t>(near.size());
   }
   std::vector<std::uint8_t> seen(points.size(), 0);
   std::vector<Cluster> clusters;
@@ -53,18 +78,16 @@ std::vector<Cluster> euclidean_clusters(std::span<const Eigen::Vector3f> points,
     queue.assign(1, static_cast<std::uint32_t>(seed));
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const std::uint32_t i = queue[q];
-      const auto& c = cell[i];
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            const auto it = grid.find(cell_key(c[0] + dx, c[1] + dy, c[2] + dz));
-            if (it == grid.end()) continue;
-            for (std::uint32_t j : it->second)
-              if (!seen[j] && (points[j] - points[i]).squaredNorm() <= tol2) {
-                seen[j] = 1;
-                queue.push_back(j);
-              }
+      const std::uint32_t ci = cell_of_point[i];
+      for (std::uint32_t e = near_start[ci]; e < near_start[ci + 1]; ++e) {
+        const std::uint32_t k = near[e];
+        for (std::uint32_t o = start[k]; o < start[k + 1]; ++o)
+          if (const std::uint32_t j = order[o];
+              !seen[j] && (points[j] - points[i]).squaredNorm() <= tol2) {
+            seen[j] = 1;
+            queue.push_back(j);
           }
+      }
     }
     if (static_cast<int>(queue.size()) < config.min_points) continue;
     Cluster cl;

@@ -3,30 +3,49 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 
+#include "voxel_index.hpp"
 #include "voxel_key.hpp"
 
 namespace uavtrack::detect {
 
 namespace {
 using voxel_key::pack;
+using Cell = std::array<std::int64_t, 3>;
 
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) {
-    std::iota(parent.begin(), parent.end(), std::uint32_t{0});
-  }
-  std::uint32_t find(std::uint32_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+std::int64_t cell_of(double v, double inv) {
+  return static_cast<std::int64_t>(std::floor(v * inv));
+}
+}  // namespace
+
+// Per-image buffers, kept between images: the voxel tables of a run are reused, not reallocated.
+struct BuiltinDetector::Scratch {
+  VoxelIndex voxel_of_key;                    // voxel key -> voxel index
+  std::vector<Cell> cells;                    // per voxel: its cell
+  std::vector<float> lowest_z;                // per voxel: its lowest point
+  std::vector<std::uint8_t> small_group;      // per group (at its index): a candidate group
+  std::vector<std::uint8_t> own_group;        // per group: part of the object being judged
+  std::vector<std::uint32_t> voxel_of_point;  // per point of the image
+  std::vector<std::uint32_t> group_of_voxel;  // per voxel: its group (the smallest voxel index)
+  std::vector<Cell> lo, hi;                   // per group (at its index): extent in cells
+  VoxelIndex ground_of_cell;                  // horizontal cell -> index into ground_z
+  std::vector<float> ground_z;                // lowest structure point per horizontal cell
+  float lowest_structure_z = 0.0F;
+  bool have_structure = false;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> small;  // (group, point) of small groups
+  std::vector<std::uint32_t> group_points, members;
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<core::Point> fresh;
+
+  std::uint32_t find(std::uint32_t a) {  // union-find root, with path halving
+    while (group_of_voxel[a] != a) a = group_of_voxel[a] = group_of_voxel[group_of_voxel[a]];
     return a;
   }
   void join(std::uint32_t a, std::uint32_t b) {
     a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    if (a != b) group_of_voxel[std::max(a, b)] = std::min(a, b);
   }
 };
-}  // namespace
 
 core::ConfigErrors validate(const BuiltinDetectorConfig& c) {
   core::ConfigErrors e;
@@ -45,6 +64,10 @@ core::ConfigErrors validate(const BuiltinDetectorConfig& c) {
   core::check_range(e, "isolation_m", c.isolation_m, 0.0, 10.0);
   core::check_range(e, "floor_margin_m", c.floor_margin_m, 0.0, 10.0);
   core::check_range(e, "ground_search_m", c.ground_search_m, 0.0, 100.0);
+  core::check_range(e, "max_group_height_m", c.max_group_height_m, c.uav.max_height_m, 10.0);
+  if (c.streak_tolerance_m != 0.0)
+    core::check_range(e, "streak_tolerance_m", c.streak_tolerance_m, c.cluster.tolerance_m, 5.0);
+  core::check_range(e, "streak_min_speed_mps", c.streak_min_speed_mps, 0.1, 100.0);
   core::check_range(e, "max_background_fraction", c.max_background_fraction, 0.0, 1.0);
   core::check_range(e, "confirm_images", c.confirm_images, 1, 100);
   core::check_range(e, "confirm_distance_m", c.confirm_distance_m, 0.01, 10.0);
@@ -52,218 +75,322 @@ core::ConfigErrors validate(const BuiltinDetectorConfig& c) {
 }
 
 BuiltinDetector::BuiltinDetector(const BuiltinDetectorConfig& config)
-    : c_(config), background_(config.background) {}
+    : c_(config), background_(config.background), s_(std::make_unique<Scratch>()) {}
 
-bool BuiltinDetector::crowded(const Cluster& cl, std::uint32_t group) const {
+BuiltinDetector::~BuiltinDetector() = default;
+
+bool BuiltinDetector::crowded(const Cluster& cl, const double* ground) const {
   const double inv = 1.0 / c_.group_voxel_m;
-  std::array<std::int64_t, 3> lo{}, hi{};
-  for (int k = 0; k < 3; ++k) {
-    lo[static_cast<std::size_t>(k)] =
-        static_cast<std::int64_t>(std::floor((cl.min[k] - c_.isolation_m) * inv));
-    hi[static_cast<std::size_t>(k)] =
-        static_cast<std::int64_t>(std::floor((cl.max[k] + c_.isolation_m) * inv));
+  Cell lo{}, hi{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    lo[k] = cell_of(cl.min[static_cast<int>(k)] - c_.isolation_m, inv);
+    hi[k] = cell_of(cl.max[static_cast<int>(k)] + c_.isolation_m, inv);
   }
+  // The floor below is no neighbour (min_clearance_m judges it): a UAV may fly low.
+  if (ground) lo[2] = std::max(lo[2], cell_of(*ground + c_.floor_margin_m, inv));
   for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
     for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
       for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
-        const auto it = voxel_of_key_.find(pack(x, y, z));
-        if (it != voxel_of_key_.end() && group_of_voxel_[it->second] != group) return true;
+        const std::uint32_t v = s_->voxel_of_key.find(pack(x, y, z));
+        if (v != VoxelIndex::kNone && !s_->own_group[s_->group_of_voxel[v]]) return true;
       }
   return false;
 }
 
-bool BuiltinDetector::something_below(const Cluster& cl, std::uint32_t group, double ground) const {
+bool BuiltinDetector::something_below(const Cluster& cl, double ground) const {
   const double inv = 1.0 / c_.group_voxel_m;
   const double margin = 0.5 * c_.group_voxel_m;
-  const auto cell = [inv](double v) { return static_cast<std::int64_t>(std::floor(v * inv)); };
-  const std::int64_t z0 = cell(ground + c_.floor_margin_m), z1 = cell(cl.min.z()) - 1;
-  for (std::int64_t x = cell(cl.min.x() - margin); x <= cell(cl.max.x() + margin); ++x)
-    for (std::int64_t y = cell(cl.min.y() - margin); y <= cell(cl.max.y() + margin); ++y)
+  const std::int64_t z0 = cell_of(ground + c_.floor_margin_m, inv),
+                     z1 = cell_of(cl.min.z(), inv) - 1;
+  for (std::int64_t x = cell_of(cl.min.x() - margin, inv); x <= cell_of(cl.max.x() + margin, inv);
+       ++x)
+    for (std::int64_t y = cell_of(cl.min.y() - margin, inv); y <= cell_of(cl.max.y() + margin, inv);
+         ++y)
       for (std::int64_t z = z0; z <= z1; ++z) {
-        const auto it = voxel_of_key_.find(pack(x, y, z));
-        if (it != voxel_of_key_.end() && group_of_voxel_[it->second] != group) return true;
+        const std::uint32_t v = s_->voxel_of_key.find(pack(x, y, z));
+        if (v != VoxelIndex::kNone && !s_->own_group[s_->group_of_voxel[v]]) return true;
       }
   return false;
 }
 
-void BuiltinDetector::check(const RangeImage& image, const std::vector<std::uint32_t>& group,
+bool BuiltinDetector::ground_at(const Eigen::Vector3d& p, double& ground) const {
+  bool known = false;
+  const double inv = 1.0 / c_.ground_search_m;
+  const std::int64_t gx = cell_of(p.x(), inv), gy = cell_of(p.y(), inv);
+  for (std::int64_t i = -1; i <= 1; ++i)
+    for (std::int64_t j = -1; j <= 1; ++j) {
+      const std::uint32_t g = s_->ground_of_cell.find(pack(gx + i, gy + j, 0));
+      if (g == VoxelIndex::kNone) continue;
+      const double z = s_->ground_z[g];
+      if (!known || z < ground) ground = z;
+      known = true;
+    }
+  if (!known && s_->have_structure) ground = s_->lowest_structure_z, known = true;
+  if (!known) known = background_.ground_below(p.x(), p.y(), ground);
+  return known;
+}
+
+Box BuiltinDetector::box_of(const RangeImage& image, std::span<const std::uint32_t> members) const {
+  const auto all = image.points();
+  // The box: the pixels of the members.
+  int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
+  for (std::uint32_t i : members) {
+    int u = 0, v = 0;
+    if (!image.project(all[i].x, all[i].y, all[i].z, u, v)) continue;
+    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+  }
+  Box box;
+  if (u1 >= u0) box.rect = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  box.score = static_cast<float>(
+      std::min(1.0, static_cast<double>(members.size()) / (2.0 * c_.cluster.min_points)));
+  return box;
+}
+
+std::optional<Rejection> BuiltinDetector::judge(const RangeImage& image, const Cluster& cl,
+                                                const Detection& d,
+                                                std::span<const std::uint32_t> members) {
+  const auto all = image.points();
+  // Clear of the ground: a box pushed along the floor has the size of a UAV, not the height.
+  const double bottom = d.position.z() - 0.5 * d.extent.z();
+  double ground = 0.0;
+  const bool known = ground_at(d.position, ground);
+  if (known && bottom - ground < c_.min_clearance_m) {
+    ++counters_.rejected_clearance;
+    return Rejection::clearance;
+  }
+  if (known && something_below(cl, ground)) {
+    ++counters_.rejected_below;
+    return Rejection::below;
+  }
+  // Free space around it: a fragment of a wall or of a sparsely sampled object has neighbours.
+  if (c_.isolation_m > 0.0 && crowded(cl, known ? &ground : nullptr)) {
+    ++counters_.rejected_neighbours;
+    return Rejection::neighbours;
+  }
+  // Static clutter, once the static scene has been learnt.
+  if (background_.frozen()) {
+    std::size_t static_points = 0;
+    for (std::uint32_t i : members)
+      if (background_.is_background(Eigen::Vector3f(all[i].x, all[i].y, all[i].z))) ++static_points;
+    if (static_cast<double>(static_points) >
+        c_.max_background_fraction * static_cast<double>(members.size())) {
+      ++counters_.rejected_background;
+      return Rejection::background;
+    }
+  }
+  return std::nullopt;
+}
+
+void BuiltinDetector::check(const RangeImage& image, std::span<const std::uint32_t> group,
                             std::uint32_t group_id) {
   const auto all = image.points();
-  std::vector<Eigen::Vector3f> pts;
-  pts.reserve(group.size());
+  std::vector<Eigen::Vector3f>& pts = s_->pts;
+  pts.clear();
   for (std::uint32_t i : group) pts.emplace_back(all[i].x, all[i].y, all[i].z);
+  // A group taller than a UAV: its clusters are parts of a larger object (a far person's torso
+  // and head are sampled too sparsely to cluster together, yet their voxels join).
+  const bool tall =
+      static_cast<double>(s_->hi[group_id][2] - s_->lo[group_id][2] + 1) * c_.group_voxel_m >
+      c_.max_group_height_m + 1e-9;
+  s_->own_group[group_id] = 1;  // the group's other points are no neighbours of its clusters
   for (const Cluster& cl : euclidean_clusters(pts, c_.cluster)) {
-    std::vector<std::uint32_t> members;
-    members.reserve(cl.members.size());
+    const auto reject = [&](Rejection why) {
+      rejected_.push_back(
+          RejectedCluster{cl.centre, cl.extent(), static_cast<int>(cl.members.size()), why});
+    };
+    std::vector<std::uint32_t>& members = s_->members;
+    members.clear();
     for (std::uint32_t m : cl.members) members.push_back(group[m]);
-    // The box: the pixels of the members.
-    int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
-    for (std::uint32_t i : members) {
-      int u = 0, v = 0;
-      if (!image.project(all[i].x, all[i].y, all[i].z, u, v)) continue;
-      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
-    }
-    Box box;
-    if (u1 >= u0) box.rect = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
-    box.score = static_cast<float>(
-        std::min(1.0, static_cast<double>(members.size()) / (2.0 * c_.cluster.min_points)));
-    auto d = detection_from_cluster(image, members, box, c_.uav);
+    const auto d = detection_from_cluster(image, members, box_of(image, members), c_.uav);
     if (!d) {
       ++counters_.rejected_size;
+      reject(Rejection::size);
       continue;
     }
-    // Clear of the ground: a box pushed along the floor has the size of a UAV, not the height.
-    const double bottom = d->position.z() - 0.5 * d->extent.z();
-    double ground = 0.0;
-    bool known = false;
-    const double inv = 1.0 / c_.ground_search_m;
-    const auto gx = static_cast<std::int64_t>(std::floor(d->position.x() * inv));
-    const auto gy = static_cast<std::int64_t>(std::floor(d->position.y() * inv));
-    for (std::int64_t i = -1; i <= 1; ++i)
-      for (std::int64_t j = -1; j <= 1; ++j) {
-        const auto it = ground_.find(pack(gx + i, gy + j, 0));
-        if (it == ground_.end()) continue;
-        if (!known || it->second < ground) ground = it->second;
-        known = true;
-      }
-    if (!known && have_structure_) ground = lowest_structure_z_, known = true;
-    if (!known) known = background_.ground_below(d->position.x(), d->position.y(), ground);
-    if (known && bottom - ground < c_.min_clearance_m) {
-      ++counters_.rejected_clearance;
+    if (tall) {
+      ++counters_.rejected_tall;
+      reject(Rejection::tall);
       continue;
     }
-    if (known && something_below(cl, group_id, ground)) {
-      ++counters_.rejected_below;
+    if (const auto why = judge(image, cl, *d, members)) {
+      reject(*why);
       continue;
-    }
-    // Free space around it: a fragment of a wall or of a sparsely sampled object has neighbours.
-    if (c_.isolation_m > 0.0 && crowded(cl, group_id)) {
-      ++counters_.rejected_neighbours;
-      continue;
-    }
-    // Static clutter, once the static scene has been learnt.
-    if (background_.frozen()) {
-      std::size_t static_points = 0;
-      for (std::uint32_t i : members)
-        if (background_.is_background(Eigen::Vector3f(all[i].x, all[i].y, all[i].z)))
-          ++static_points;
-      if (static_cast<double>(static_points) >
-          c_.max_background_fraction * static_cast<double>(members.size())) {
-        ++counters_.rejected_background;
-        continue;
-      }
     }
     candidates_.push_back(*d);
+  }
+  s_->own_group[group_id] = 0;
+}
+
+void BuiltinDetector::check_streaks(const RangeImage& image) {
+  // A fast UAV's few returns spread along its path over the integrated scans and fall into
+  // fragments smaller than a cluster: the points of all small groups clustered again with a
+  // wider tolerance; a fast streak whose motion-compensated size fits the UAV is a candidate.
+  const auto all = image.points();
+  Scratch& s = *s_;
+  std::vector<Eigen::Vector3f>& pts = s.pts;
+  pts.clear();
+  for (std::uint32_t i : s.group_points) pts.emplace_back(all[i].x, all[i].y, all[i].z);
+  const ClusterConfig wide{c_.streak_tolerance_m, std::max(c_.cluster.min_points, 10)};
+  std::vector<std::uint32_t> groups;
+  for (const Cluster& cl : euclidean_clusters(pts, wide)) {
+    std::vector<std::uint32_t>& members = s.members;
+    members.clear();
+    groups.clear();
+    for (std::uint32_t m : cl.members) {
+      const std::uint32_t i = s.group_points[m];
+      members.push_back(i);
+      const std::uint32_t g = s.group_of_voxel[s.voxel_of_point[i]];
+      if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+    }
+    if (groups.size() < 2) continue;  // one group: the first pass judged it
+    const auto d = detection_from_cluster(image, members, box_of(image, members), c_.uav);
+    if (!d || d->velocity.norm() < c_.streak_min_speed_mps) continue;  // a still streak is clutter
+    ++counters_.streaks;
+    for (std::uint32_t g : groups) s.own_group[g] = 1;
+    const auto why = judge(image, cl, *d, members);
+    for (std::uint32_t g : groups) s.own_group[g] = 0;
+    if (why) {
+      rejected_.push_back(
+          RejectedCluster{cl.centre, cl.extent(), static_cast<int>(cl.members.size()), *why});
+      continue;
+    }
+    candidates_.push_back(*d);
+  }
+}
+
+void BuiltinDetector::learn(const RangeImage& image) {
+  // Learn each point once: consecutive images share most of their integrated scans.
+  std::vector<core::Point>& fresh = s_->fresh;
+  fresh.clear();
+  core::TimeNs newest = learnt_until_ns_;
+  for (const core::Point& p : image.points())
+    if (!learnt_any_ || p.t_ns > learnt_until_ns_) {
+      fresh.push_back(p);
+      newest = std::max(newest, p.t_ns);
+    }
+  background_.learn(fresh);
+  learnt_until_ns_ = newest;
+  learnt_any_ = true;
+}
+
+void BuiltinDetector::group_voxels(const RangeImage& image) {
+  const auto all = image.points();
+  Scratch& s = *s_;
+  // Voxels of the image's points, and their groups (26-neighbour connected components).
+  const double inv = 1.0 / c_.group_voxel_m;
+  s.voxel_of_key.reset(all.size() / 2 + 16);
+  s.voxel_of_point.resize(all.size());
+  s.cells.clear();
+  s.lowest_z.clear();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Cell c{cell_of(all[i].x, inv), cell_of(all[i].y, inv), cell_of(all[i].z, inv)};
+    const auto [v, added] =
+        s.voxel_of_key.insert(pack(c[0], c[1], c[2]), static_cast<std::uint32_t>(s.cells.size()));
+    if (added) {
+      s.cells.push_back(c);
+      s.lowest_z.push_back(all[i].z);
+    } else {
+      s.lowest_z[v] = std::min(s.lowest_z[v], all[i].z);
+    }
+    s.voxel_of_point[i] = v;
+  }
+  const auto n = static_cast<std::uint32_t>(s.cells.size());
+  s.group_of_voxel.resize(n);
+  for (std::uint32_t v = 0; v < n; ++v) s.group_of_voxel[v] = v;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const Cell& c = s.cells[v];
+    // Half of the 26 neighbours suffice: each pair is seen from one side.
+    for (int dx = 0; dx <= 1; ++dx)
+      for (int dy = dx == 0 ? 0 : -1; dy <= 1; ++dy)
+        for (int dz = (dx == 0 && dy == 0) ? 1 : -1; dz <= 1; ++dz) {
+          const std::uint32_t w = s.voxel_of_key.find(pack(c[0] + dx, c[1] + dy, c[2] + dz));
+          if (w != VoxelIndex::kNone) s.join(v, w);
+        }
+  }
+  for (std::uint32_t v = 0; v < n; ++v) s.group_of_voxel[v] = s.find(v);  // every voxel: its root
+  // Each group's extent in voxels (kept at the group's index).
+  s.lo.assign(s.cells.begin(), s.cells.end());
+  s.hi.assign(s.cells.begin(), s.cells.end());
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const std::uint32_t g = s.group_of_voxel[v];
+    for (std::size_t k = 0; k < 3; ++k) {
+      s.lo[g][k] = std::min(s.lo[g][k], s.cells[v][k]);
+      s.hi[g][k] = std::max(s.hi[g][k], s.cells[v][k]);
+    }
   }
 }
 
 std::optional<Detection> BuiltinDetector::detect(const RangeImage& image) {
   ++counters_.images;
   candidates_.clear();
+  rejected_.clear();
+  if (!background_.frozen()) learn(image);
+  group_voxels(image);
+  Scratch& s = *s_;
   const auto all = image.points();
-  // Learn each point once: consecutive images share most of their integrated scans.
-  if (!background_.frozen()) {
-    std::vector<core::Point> fresh;
-    core::TimeNs newest = learnt_until_ns_;
-    for (const core::Point& p : all)
-      if (!learnt_any_ || p.t_ns > learnt_until_ns_) {
-        fresh.push_back(p);
-        newest = std::max(newest, p.t_ns);
-      }
-    background_.learn(fresh);
-    learnt_until_ns_ = newest;
-    learnt_any_ = true;
-  }
 
-  // Voxels of the image's points, and their groups (26-neighbour connected components).
-  const double inv = 1.0 / c_.group_voxel_m;
-  std::unordered_map<std::uint64_t, std::uint32_t>& voxel_of_key = voxel_of_key_;
-  voxel_of_key.clear();
-  voxel_of_key.reserve(all.size() / 2 + 16);
-  std::vector<std::uint32_t> voxel_of_point(all.size());
-  std::vector<std::array<std::int64_t, 3>> cells;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const std::array<std::int64_t, 3> c{static_cast<std::int64_t>(std::floor(all[i].x * inv)),
-                                        static_cast<std::int64_t>(std::floor(all[i].y * inv)),
-                                        static_cast<std::int64_t>(std::floor(all[i].z * inv))};
-    const auto [it, added] =
-        voxel_of_key.try_emplace(pack(c[0], c[1], c[2]), static_cast<std::uint32_t>(cells.size()));
-    if (added) cells.push_back(c);
-    voxel_of_point[i] = it->second;
-  }
-  UnionFind groups(cells.size());
-  for (std::uint32_t v = 0; v < cells.size(); ++v) {
-    const auto& c = cells[v];
-    // Half of the 26 neighbours suffice: each pair is seen from one side.
-    for (int dx = 0; dx <= 1; ++dx)
-      for (int dy = dx == 0 ? 0 : -1; dy <= 1; ++dy)
-        for (int dz = (dx == 0 && dy == 0) ? 1 : -1; dz <= 1; ++dz) {
-          const auto it = voxel_of_key.find(pack(c[0] + dx, c[1] + dy, c[2] + dz));
-          if (it != voxel_of_key.end()) groups.join(v, it->second);
-        }
-  }
-  group_of_voxel_.resize(cells.size());
-  for (std::uint32_t v = 0; v < cells.size(); ++v) group_of_voxel_[v] = groups.find(v);
-  // Each group's extent in voxels; small ones are candidates, the rest structure.
-  struct Extent {
-    std::array<std::int64_t, 3> lo{}, hi{};
-    bool set = false;
-  };
-  std::vector<Extent> extent(cells.size());
-  for (std::uint32_t v = 0; v < cells.size(); ++v) {
-    Extent& e = extent[groups.find(v)];
-    for (int k = 0; k < 3; ++k) {
-      e.lo[static_cast<std::size_t>(k)] =
-          e.set ? std::min(e.lo[static_cast<std::size_t>(k)], cells[v][static_cast<std::size_t>(k)])
-                : cells[v][static_cast<std::size_t>(k)];
-      e.hi[static_cast<std::size_t>(k)] =
-          e.set ? std::max(e.hi[static_cast<std::size_t>(k)], cells[v][static_cast<std::size_t>(k)])
-                : cells[v][static_cast<std::size_t>(k)];
-    }
-    e.set = true;
-  }
-  const auto max_cells = static_cast<std::int64_t>(std::ceil(c_.max_streak_m * inv));
-  const auto is_small = [&](std::uint32_t root) {
-    const Extent& e = extent[root];
+  // Small groups are candidates, the rest structure.
+  const auto max_cells = static_cast<std::int64_t>(std::ceil(c_.max_streak_m / c_.group_voxel_m));
+  const auto is_small = [&](std::uint32_t g) {
     for (std::size_t k = 0; k < 3; ++k)
-      if (e.hi[k] - e.lo[k] + 1 > max_cells) return false;
+      if (s.hi[g][k] - s.lo[g][k] + 1 > max_cells) return false;
     return true;
   };
-  // Ground: the lowest structure point per horizontal cell of ground_search_m.
-  ground_.clear();
-  have_structure_ = false;
+  const auto n = static_cast<std::uint32_t>(s.cells.size());
+  s.small_group.assign(n, 0);
+  s.own_group.assign(n, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (s.group_of_voxel[v] == v) s.small_group[v] = is_small(v) ? 1 : 0;
+  // Ground: the lowest structure point per horizontal cell of ground_search_m (by voxel centre).
+  s.ground_of_cell.reset(256);
+  s.ground_z.clear();
+  s.have_structure = false;
   const double ginv = 1.0 / c_.ground_search_m;
-  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> small;
-  for (std::uint32_t i = 0; i < all.size(); ++i) {
-    const std::uint32_t root = groups.find(voxel_of_point[i]);
-    if (is_small(root)) {
-      small[root].push_back(i);
-      continue;
-    }
-    const std::uint64_t g = pack(static_cast<std::int64_t>(std::floor(all[i].x * ginv)),
-                                 static_cast<std::int64_t>(std::floor(all[i].y * ginv)), 0);
-    const auto [it, added] = ground_.try_emplace(g, all[i].z);
-    if (!added) it->second = std::min(it->second, all[i].z);
-    lowest_structure_z_ = have_structure_ ? std::min(lowest_structure_z_, all[i].z) : all[i].z;
-    have_structure_ = true;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (s.small_group[s.group_of_voxel[v]]) continue;
+    const float z = s.lowest_z[v];
+    const double x = (static_cast<double>(s.cells[v][0]) + 0.5) * c_.group_voxel_m;
+    const double y = (static_cast<double>(s.cells[v][1]) + 0.5) * c_.group_voxel_m;
+    const auto [k, added] = s.ground_of_cell.insert(pack(cell_of(x, ginv), cell_of(y, ginv), 0),
+                                                    static_cast<std::uint32_t>(s.ground_z.size()));
+    if (added)
+      s.ground_z.push_back(z);
+    else
+      s.ground_z[k] = std::min(s.ground_z[k], z);
+    s.lowest_structure_z = s.have_structure ? std::min(s.lowest_structure_z, z) : z;
+    s.have_structure = true;
   }
-  // Candidates, in a deterministic order (by their first point).
-  std::vector<std::pair<std::uint32_t, const std::vector<std::uint32_t>*>> order;
-  for (const auto& [root, members] : small)
-    if (static_cast<int>(members.size()) >= c_.cluster.min_points)
-      order.emplace_back(root, &members);
-  std::sort(order.begin(), order.end(),
-            [](const auto& a, const auto& b) { return a.second->front() < b.second->front(); });
-  counters_.groups += order.size();
-  for (const auto& [root, members] : order) check(image, *members, root);
+  s.small.clear();
+  for (std::uint32_t i = 0; i < all.size(); ++i) {
+    const std::uint32_t g = s.group_of_voxel[s.voxel_of_point[i]];
+    if (s.small_group[g]) s.small.emplace_back(g, i);
+  }
+  // Candidates, in a deterministic order: a group's index is that of its first point's voxel.
+  std::sort(s.small.begin(), s.small.end());
+  s.group_points.clear();
+  for (const auto& gp : s.small) s.group_points.push_back(gp.second);
+  for (std::size_t a = 0; a < s.small.size();) {
+    std::size_t b = a;
+    while (b < s.small.size() && s.small[b].first == s.small[a].first) ++b;
+    if (static_cast<int>(b - a) >= c_.cluster.min_points) {
+      ++counters_.groups;
+      check(image, std::span<const std::uint32_t>(s.group_points).subspan(a, b - a),
+            s.small[a].first);
+    }
+    a = b;
+  }
+  if (candidates_.empty() && c_.streak_tolerance_m > 0.0) check_streaks(image);
   std::stable_sort(candidates_.begin(), candidates_.end(),
                    [](const Detection& a, const Detection& b) { return a.range_m < b.range_m; });
+  return confirm(image.t_ns);
+}
 
+std::optional<Detection> BuiltinDetector::confirm(core::TimeNs t_ns) {
   // Confirmation: the same object (where the last candidate's velocity puts it) again.
   std::optional<Detection> confirmed;
   const Detection* next = nullptr;
   if (pending_) {
-    const double dt = core::to_seconds(image.t_ns - pending_t_ns_);
+    const double dt = core::to_seconds(t_ns - pending_t_ns_);
     const Eigen::Vector3d predicted = pending_->position + pending_->velocity * dt;
     for (const Detection& d : candidates_)
       if ((d.position - predicted).norm() <= c_.confirm_distance_m) {
@@ -280,7 +407,7 @@ std::optional<Detection> BuiltinDetector::detect(const RangeImage& image) {
   }
   if (next) {
     pending_ = *next;
-    pending_t_ns_ = image.t_ns;
+    pending_t_ns_ = t_ns;
     if (pending_count_ >= c_.confirm_images) {
       confirmed = *next;
       pending_.reset();

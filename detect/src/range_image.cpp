@@ -7,6 +7,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "uavtrack/detect/polynomial_atan2.hpp"
+
 namespace uavtrack::detect {
 
 namespace {
@@ -16,60 +18,85 @@ bool is_zero(const core::Point& p) { return p.x == 0.0F && p.y == 0.0F && p.z ==
 bool is_finite(const core::Point& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
+bool has_direction(const core::Point& p) { return is_finite(p) && !is_zero(p); }
 
-// Fills the pixels where `to_fill` is non-zero with the value of the nearest pixel where it is
-// zero (nearest-neighbour inpainting through the labels of a distance transform).
-void fill_nearest(cv::Mat& image, const cv::Mat& to_fill, RangeImageWorkspace& ws) {
-  const int to_fill_count = cv::countNonZero(to_fill);
-  if (to_fill_count == 0 || to_fill_count == to_fill.rows * to_fill.cols) return;
-  cv::Mat& labels = ws.labels;
-  cv::distanceTransform(to_fill, ws.dist, labels, cv::DIST_L2, cv::DIST_MASK_5,
-                        cv::DIST_LABEL_PIXEL);
-  std::vector<std::uint8_t>& value_of_label = ws.value_of_label;
-  value_of_label.assign(static_cast<std::size_t>(image.total()) + 1, 0);
-  for (int v = 0; v < image.rows; ++v) {
-    const auto* f = to_fill.ptr<std::uint8_t>(v);
-    const auto* l = labels.ptr<int>(v);
-    const auto* px = image.ptr<std::uint8_t>(v);
-    for (int u = 0; u < image.cols; ++u)
-      if (f[u] == 0) value_of_label[static_cast<std::size_t>(l[u])] = px[u];
+// The grid over the field of view: pixel of a direction. One definition for building the image
+// and for RangeImage::project, so that both put a point into the same pixel.
+struct Grid {
+  explicit Grid(const RangeImageConfig& c)
+      : width(c.width),
+        height(c.height),
+        u_per_rad(c.width / (c.fov_h_deg * kDeg)),
+        v_per_rad(c.height / (c.fov_v_deg * kDeg)) {}
+  bool pixel(double x, double y, double z, int& u, int& v) const {
+    const double az = polynomial_atan2(y, x);
+    const double el = polynomial_atan2(z, std::sqrt(x * x + y * y));
+    const double fu = 0.5 * width - az * u_per_rad;  // column 0 is the left edge (+y)
+    const double fv = 0.5 * height - el * v_per_rad;
+    if (!(fu >= 0.0 && fu < width && fv >= 0.0 && fv < height)) return false;
+    u = static_cast<int>(fu);
+    v = static_cast<int>(fv);
+    return true;
   }
-  for (int v = 0; v < image.rows; ++v) {
-    const auto* f = to_fill.ptr<std::uint8_t>(v);
-    const auto* l = labels.ptr<int>(v);
-    auto* px = image.ptr<std::uint8_t>(v);
-    for (int u = 0; u < image.cols; ++u)
-      if (f[u] != 0) px[u] = value_of_label[static_cast<std::size_t>(l[u])];
-  }
-}
+  int width, height;
+  double u_per_rad, v_per_rad;
+};
 
 // Histogram equalisation over the lit pixels only (sky would otherwise take half the range).
-void equalize_lit(cv::Mat& image, const cv::Mat& lit) {
-  std::array<int, 256> hist{};
+// Lit pixels map to [1, 255], so that none turns into the sky's 0.
+std::array<std::uint8_t, 256> equalisation_lut(const std::array<int, 256>& hist) {
   int n = 0;
-  for (int v = 0; v < image.rows; ++v) {
-    const auto* m = lit.ptr<std::uint8_t>(v);
-    const auto* px = image.ptr<std::uint8_t>(v);
-    for (int u = 0; u < image.cols; ++u)
-      if (m[u]) {
-        ++hist[px[u]];
-        ++n;
-      }
-  }
-  if (n == 0) return;
+  for (const int c : hist) n += c;
   std::array<std::uint8_t, 256> lut{};
   int cumulative = 0;
-  for (int i = 0; i < 256; ++i) {
-    cumulative += hist[static_cast<std::size_t>(i)];
-    // Lit pixels map to [1, 255], so that none turns into the sky's 0.
-    lut[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(1 + (254LL * cumulative) / n);
+  for (std::size_t i = 0; i < 256; ++i) {
+    cumulative += hist[i];
+    lut[i] = static_cast<std::uint8_t>(n == 0 ? i : 1 + (254LL * cumulative) / n);
   }
-  for (int v = 0; v < image.rows; ++v) {
-    const auto* m = lit.ptr<std::uint8_t>(v);
-    auto* px = image.ptr<std::uint8_t>(v);
-    for (int u = 0; u < image.cols; ++u)
-      if (m[u]) px[u] = lut[px[u]];
+  return lut;
+}
+
+// Isolated dark specks: blobs of pixels darker than speck_threshold (the sky aside) of at most
+// speck_max_area pixels, inpainted from their nearest pixels outside every speck.
+void remove_specks(cv::Mat& image, const cv::Mat& classes, const RangeImageConfig& config,
+                   RangeImageWorkspace& ws) {
+  const int w = image.cols, h = image.rows;
+  ws.dark.create(h, w, CV_8UC1);
+  bool any_dark = false;
+  for (int v = 0; v < h; ++v) {
+    const auto* px = image.ptr<std::uint8_t>(v);
+    const auto* cls = classes.ptr<std::uint8_t>(v);
+    auto* dark = ws.dark.ptr<std::uint8_t>(v);
+    for (int u = 0; u < w; ++u) {
+      const bool d = px[u] < config.speck_threshold &&
+                     cls[u] != static_cast<std::uint8_t>(PixelClass::no_return);
+      dark[u] = d ? 255 : 0;
+      any_dark = any_dark || d;
+    }
   }
+  if (!any_dark) return;
+  const int n =
+      cv::connectedComponentsWithStats(ws.dark, ws.components, ws.stats, ws.centroids, 8, CV_32S);
+  ws.specks.create(h, w, CV_8UC1);
+  ws.specks.setTo(cv::Scalar(0));
+  ws.speck_labels.clear();
+  const auto box_of = [&](int label) {
+    const int* s = ws.stats.ptr<int>(label);
+    return cv::Rect(s[cv::CC_STAT_LEFT], s[cv::CC_STAT_TOP], s[cv::CC_STAT_WIDTH],
+                    s[cv::CC_STAT_HEIGHT]);
+  };
+  for (int label = 1; label < n; ++label) {
+    if (ws.stats.at<int>(label, cv::CC_STAT_AREA) > config.speck_max_area) continue;
+    ws.speck_labels.push_back(label);
+    const cv::Rect box = box_of(label);
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      const auto* l = ws.components.ptr<int>(v);
+      auto* speck = ws.specks.ptr<std::uint8_t>(v);
+      for (int u = box.x; u < box.x + box.width; ++u)
+        if (l[u] == label) speck[u] = 255;
+    }
+  }
+  for (const int label : ws.speck_labels) fill_nearest(image, ws.specks, box_of(label), ws.fill);
 }
 }  // namespace
 
@@ -94,16 +121,7 @@ core::ConfigErrors validate(const RangeImageConfig& c) {
 }
 
 bool RangeImage::project(float x, float y, float z, int& u, int& v) const {
-  const double az = std::atan2(static_cast<double>(y), static_cast<double>(x)) / kDeg;
-  const double el = std::atan2(static_cast<double>(z),
-                               std::hypot(static_cast<double>(x), static_cast<double>(y))) /
-                    kDeg;
-  const double fu = (0.5 * config_.fov_h_deg - az) / config_.fov_h_deg * config_.width;
-  const double fv = (0.5 * config_.fov_v_deg - el) / config_.fov_v_deg * config_.height;
-  if (!(fu >= 0.0 && fu < config_.width && fv >= 0.0 && fv < config_.height)) return false;
-  u = static_cast<int>(fu);
-  v = static_cast<int>(fv);
-  return true;
+  return Grid(config_).pixel(x, y, z, u, v);
 }
 
 std::span<const std::uint32_t> RangeImage::points_in_pixel(int u, int v) const {
@@ -136,86 +154,87 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
   RangeImage img;
   img.config_ = config;
   img.t_ns = t_ns;
+  const Grid grid(config);
   const int w = config.width, h = config.height;
   const auto npix = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  img.classes_ = cv::Mat(h, w, CV_8UC1, cv::Scalar(static_cast<int>(PixelClass::unscanned)));
-  img.range_ = cv::Mat(h, w, CV_32FC1, cv::Scalar(0.0F));
-  cv::Mat& intensity_sum = ws.intensity_sum;
-  intensity_sum.create(h, w, CV_32FC1);
-  intensity_sum.setTo(cv::Scalar(0.0F));
+  using Cell = RangeImageWorkspace::Cell;
+  std::vector<Cell>& cells = ws.cells;
+  cells.assign(npix, Cell{});
 
-  // Pass 1: the pixel of every point with a direction; -1 for none (zero, NaN, outside).
+  // Pass 1: the pixel of every point with a direction, -1 for none (zero, NaN, outside), and
+  // -2 - pixel for a return beyond max_range_m.
   std::vector<int>& pixel = ws.pixel;
-  pixel.assign(points.size(), -1);
-  std::vector<std::uint8_t>& known_direction = ws.known_direction;
-  known_direction.assign(points.size(), 0);
-  std::vector<std::uint32_t>& count = ws.count;
-  count.assign(npix + 1, 0);
-  img.points_.reserve(points.size());
+  pixel.resize(points.size());
   const double max_r2 = config.max_range_m * config.max_range_m;
+  const auto range2 = [](const core::Point& p) {
+    return static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y +
+           static_cast<double>(p.z) * p.z;
+  };
   for (std::size_t i = 0; i < points.size(); ++i) {
     const core::Point& p = points[i];
-    if (!is_finite(p) || is_zero(p)) continue;
-    known_direction[i] = 1;
     int u = 0, v = 0;
-    if (!img.project(p.x, p.y, p.z, u, v)) continue;
-    const int px = v * w + u;
-    const double r2 = static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y +
-                      static_cast<double>(p.z) * p.z;
-    if (r2 > max_r2) {  // a return beyond the range: background in this direction
-      img.classes_.at<std::uint8_t>(v, u) = std::max<std::uint8_t>(
-          img.classes_.at<std::uint8_t>(v, u), static_cast<std::uint8_t>(PixelClass::no_return));
+    if (!has_direction(p) || !grid.pixel(p.x, p.y, p.z, u, v)) {
+      pixel[i] = -1;
       continue;
     }
-    pixel[i] = px;
-    ++count[static_cast<std::size_t>(px)];
-    img.points_.push_back(p);
-    const auto r = static_cast<float>(std::sqrt(r2));
-    float& nearest = img.range_.at<float>(v, u);
-    if (nearest == 0.0F || r < nearest) nearest = r;
-    intensity_sum.at<float>(v, u) += static_cast<float>(p.reflectivity);
-    img.classes_.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(PixelClass::lit);
+    const int px = v * w + u;
+    pixel[i] = range2(p) > max_r2 ? -2 - px : px;
   }
 
-  // CSR of the points per pixel (indices into points_, which kept input order).
-  img.pixel_start_.assign(npix + 1, 0);
-  for (std::size_t p = 0; p < npix; ++p) img.pixel_start_[p + 1] = img.pixel_start_[p] + count[p];
-  img.order_.assign(img.points_.size(), 0);
-  {
-    std::vector<std::uint32_t>& fill = ws.fill;
-    fill.assign(img.pixel_start_.begin(), img.pixel_start_.end() - 1);
-    std::uint32_t k = 0;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (pixel[i] >= 0) img.order_[fill[static_cast<std::size_t>(pixel[i])]++] = k++;
+  // Pass 2: what the returns add up to per pixel. The cells are spread over megabytes and the
+  // points jump between them, so each one is fetched a few points ahead.
+  img.points_.reserve(points.size());
+  constexpr std::size_t kAhead = 8;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i + kAhead < points.size()) {
+      const int ahead = pixel[i + kAhead];
+      if (ahead != -1)
+        __builtin_prefetch(&cells[static_cast<std::size_t>(ahead >= 0 ? ahead : -2 - ahead)], 1);
+    }
+    const int code = pixel[i];
+    if (code == -1) continue;
+    if (code < -1) {  // a return beyond the range: background in this direction
+      Cell& cell = cells[static_cast<std::size_t>(-2 - code)];
+      if (cell.count == 0) cell.nearest_m = -1.0F;
+      pixel[i] = -1;
+      continue;
+    }
+    const core::Point& p = points[i];
+    Cell& cell = cells[static_cast<std::size_t>(code)];
+    img.points_.push_back(p);
+    const auto r = static_cast<float>(std::sqrt(range2(p)));
+    if (cell.count == 0 || r < cell.nearest_m) cell.nearest_m = r;
+    cell.reflectivity_sum += p.reflectivity;
+    ++cell.count;
   }
 
   // (0,0,0) points: a fired direction without a return. Their direction is interpolated from the
   // nearest points with a direction before and after them on the same laser line.
   const auto stride = static_cast<std::size_t>(config.zero_neighbour_stride);
-  const double max_sep = config.max_interpolation_deg * kDeg;
+  const double min_cos = std::cos(config.max_interpolation_deg * kDeg);
   for (std::size_t lane = 0; lane < stride; ++lane) {
     std::size_t prev = points.size();  // none yet
     for (std::size_t i = lane; i < points.size(); i += stride) {
-      if (!known_direction[i]) continue;
+      if (!has_direction(points[i])) continue;
       if (prev != points.size() && i - prev > stride) {
         const core::Point& a = points[prev];
         const core::Point& b = points[i];
         const Eigen::Vector3d da = Eigen::Vector3d(a.x, a.y, a.z).normalized();
         const Eigen::Vector3d db = Eigen::Vector3d(b.x, b.y, b.z).normalized();
-        const double sep = std::acos(std::clamp(da.dot(db), -1.0, 1.0));
-        if (sep <= max_sep) {
+        if (da.dot(db) >= min_cos) {  // at most max_interpolation_deg apart
           const double steps = static_cast<double>((i - prev) / stride);
           for (std::size_t j = prev + stride; j < i; j += stride) {
             if (!is_zero(points[j])) continue;
             const double f = static_cast<double>((j - prev) / stride) / steps;
             const Eigen::Vector3d d = (1.0 - f) * da + f * db;
             int u = 0, v = 0;
-            if (!img.project(static_cast<float>(d.x()), static_cast<float>(d.y()),
-                             static_cast<float>(d.z()), u, v))
+            // Through float, as RangeImage::project takes it.
+            if (!grid.pixel(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                            static_cast<float>(d.z()), u, v))
               continue;
-            auto& cls = img.classes_.at<std::uint8_t>(v, u);
-            if (cls == static_cast<std::uint8_t>(PixelClass::unscanned))
-              cls = static_cast<std::uint8_t>(PixelClass::no_return);
+            Cell& cell = cells[static_cast<std::size_t>(v) * static_cast<std::size_t>(w) +
+                               static_cast<std::size_t>(u)];
+            if (cell.count == 0) cell.nearest_m = -1.0F;
           }
         }
       }
@@ -223,61 +242,73 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
     }
   }
 
-  // Pixel value: wd * distance' + wi * intensity' (near and bright are light).
-  img.image_ = cv::Mat(h, w, CV_8UC1, cv::Scalar(config.no_return_value));
+  // Per pixel: class, nearest range, value wd * distance' + wi * intensity' (near and bright are
+  // light), the histogram of the lit values, and the end of the pixel's points in the CSR.
+  img.classes_.create(h, w, CV_8UC1);
+  img.range_.create(h, w, CV_32FC1);
+  img.image_.create(h, w, CV_8UC1);
+  ws.unscanned.create(h, w, CV_8UC1);
+  img.pixel_start_.resize(npix + 1);
   const double wsum = config.distance_weight + config.intensity_weight;
   const double wd = config.distance_weight / wsum, wi = config.intensity_weight / wsum;
-  cv::Mat& lit = ws.lit;
-  lit.create(h, w, CV_8UC1);
-  lit.setTo(cv::Scalar(0));
-  cv::Mat& unscanned = ws.unscanned;
-  unscanned.create(h, w, CV_8UC1);
-  unscanned.setTo(cv::Scalar(0));
+  const auto empty_value = static_cast<std::uint8_t>(config.no_return_value);
+  std::array<int, 256> hist{};
+  std::uint32_t end = 0;
+  bool any_unscanned = false;
   for (int v = 0; v < h; ++v) {
-    const auto* cls = img.classes_.ptr<std::uint8_t>(v);
-    const auto* rng = img.range_.ptr<float>(v);
-    const auto* isum = intensity_sum.ptr<float>(v);
+    const Cell* row = cells.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
+    auto* cls = img.classes_.ptr<std::uint8_t>(v);
+    auto* rng = img.range_.ptr<float>(v);
     auto* px = img.image_.ptr<std::uint8_t>(v);
+    auto* unscanned = ws.unscanned.ptr<std::uint8_t>(v);
+    std::uint32_t* ends = img.pixel_start_.data() + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
-      if (cls[u] == static_cast<std::uint8_t>(PixelClass::unscanned)) {
-        unscanned.at<std::uint8_t>(v, u) = 255;
+      const Cell& c = row[u];
+      end += c.count;
+      ends[u] = end;
+      unscanned[u] = 0;
+      if (c.count > 0) {
+        const double d = 1.0 - static_cast<double>(c.nearest_m) / config.max_range_m;
+        const double in = static_cast<double>(c.reflectivity_sum) / (255.0 * c.count);
+        const double value = 255.0 * std::clamp(wd * d + wi * in, 0.0, 1.0);
+        px[u] = static_cast<std::uint8_t>(value + 0.5);  // rounded; value >= 0
+        ++hist[px[u]];
+        cls[u] = static_cast<std::uint8_t>(PixelClass::lit);
+        rng[u] = c.nearest_m;
         continue;
       }
-      if (cls[u] != static_cast<std::uint8_t>(PixelClass::lit)) continue;
-      const auto n = count[static_cast<std::size_t>(v * w + u)];
-      const double d = 1.0 - static_cast<double>(rng[u]) / config.max_range_m;
-      const double in = static_cast<double>(isum[u]) / (255.0 * n);
-      px[u] =
-          static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(wd * d + wi * in, 0.0, 1.0)));
-      lit.at<std::uint8_t>(v, u) = 255;
+      px[u] = empty_value;
+      rng[u] = 0.0F;
+      if (c.nearest_m < 0.0F) {
+        cls[u] = static_cast<std::uint8_t>(PixelClass::no_return);
+      } else {
+        cls[u] = static_cast<std::uint8_t>(PixelClass::unscanned);
+        unscanned[u] = 255;
+        any_unscanned = true;
+      }
     }
   }
-  if (config.equalize) equalize_lit(img.image_, lit);
+  img.pixel_start_[npix] = end;
+
+  // CSR of the points per pixel (indices into points_, which kept input order): filled from the
+  // back, each pixel's end counts down to its start.
+  img.order_.resize(img.points_.size());
+  for (std::size_t i = points.size(), k = img.points_.size(); i-- > 0;)
+    if (pixel[i] >= 0) img.order_[--img.pixel_start_[static_cast<std::size_t>(pixel[i])]] = --k;
+
+  if (config.equalize) {
+    const std::array<std::uint8_t, 256> lut = equalisation_lut(hist);
+    for (int v = 0; v < h; ++v) {
+      const auto* cls = img.classes_.ptr<std::uint8_t>(v);
+      auto* px = img.image_.ptr<std::uint8_t>(v);
+      for (int u = 0; u < w; ++u)
+        if (cls[u] == static_cast<std::uint8_t>(PixelClass::lit)) px[u] = lut[px[u]];
+    }
+  }
 
   // Unscanned pixels take the nearest scanned pixel's value: a lit neighbour's, or the sky's.
-  fill_nearest(img.image_, unscanned, ws);
-
-  // Isolated dark specks inside lit areas: small dark blobs, inpainted from their neighbours.
-  if (config.speck_max_area > 0) {
-    cv::Mat& dark = ws.dark;
-    cv::compare(img.image_, config.speck_threshold, dark, cv::CMP_LT);
-    cv::compare(img.classes_, static_cast<int>(PixelClass::no_return), ws.sky, cv::CMP_EQ);
-    dark.setTo(0, ws.sky);
-    cv::Mat& labels = ws.components;
-    const cv::Mat& stats = ws.stats;
-    const int n = cv::connectedComponentsWithStats(dark, labels, ws.stats, ws.centroids, 8, CV_32S);
-    cv::Mat& specks = ws.specks;
-    specks.create(h, w, CV_8UC1);
-    specks.setTo(cv::Scalar(0));
-    for (int v = 0; v < h; ++v) {
-      const auto* l = labels.ptr<int>(v);
-      auto* s = specks.ptr<std::uint8_t>(v);
-      for (int u = 0; u < w; ++u)
-        if (l[u] > 0 && l[u] < n && stats.at<int>(l[u], cv::CC_STAT_AREA) <= config.speck_max_area)
-          s[u] = 255;
-    }
-    fill_nearest(img.image_, specks, ws);
-  }
+  if (any_unscanned) fill_nearest(img.image_, ws.unscanned, ws.fill);
+  if (config.speck_max_area > 0) remove_specks(img.image_, img.classes_, config, ws);
   return img;
 }
 

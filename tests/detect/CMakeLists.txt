@@ -2,8 +2,12 @@
 include(yolo_tests.cmake)
 uavtrack_add_test(detect_range_image test_range_image.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_speck_removal test_speck_removal.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_nearest_fill test_nearest_fill.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_polynomial_atan2 test_polynomial_atan2.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_box_to_3d test_box_to_3d.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_builtin_detector test_builtin_detector.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_voxel_index test_voxel_index.cpp LIBS uavtrack_detect)
+target_include_directories(detect_voxel_index PRIVATE ${PROJECT_SOURCE_DIR}/detect/src)
 uavtrack_add_test(detect_auto_init_pipeline test_auto_init_pipeline.cpp
                   LIBS uavtrack_pipeline uavtrack_synthetic_capture)
 uavtrack_add_test(detect_config test_detect_config.cpp LIBS uavtrack_config uavtrack_pipeline)

@@ -8,7 +8,7 @@
 using namespace uavtrack;
 using detect_test::add_box;
 
-TEST_CASE("points closer than the tolerance join; small clusters are dropped; nearest first") {
+TEST_CASE("points closer than the tolerance join, small clusters are dropped, nearest first") {
   std::vector<Eigen::Vector3f> pts;
   for (int i = 0; i < 60; ++i) pts.emplace_back(10.0F + 0.01F * i, 0.0F, 0.0F);  // a chain
   for (int i = 0; i < 60; ++i) pts.emplace_back(5.0F + 0.01F * i, 1.0F, 0.0F);   // nearer

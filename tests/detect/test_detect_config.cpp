@@ -28,7 +28,8 @@ TEST_CASE("detect keys are read into the detection settings") {
   const auto r = config::parse_config(
       "detect:\n  integrate_scans: 20\n  every_scans: 5\n  image:\n    width: 512\n"
       "  cluster:\n    min_points: 12\n  uav:\n    max_size_m: 0.8\n    min_clearance_m: 0.3\n"
-      "  builtin:\n    confirm_images: 3\n",
+      "  builtin:\n    confirm_images: 3\n    max_group_height_m: 1.5\n"
+      "    streak_tolerance_m: 0.8\n    streak_min_speed_mps: 4\n",
       "d.yaml");
   REQUIRE(r.ok());
   const auto d = config::detection_config(r.config);
@@ -39,6 +40,9 @@ TEST_CASE("detect keys are read into the detection settings") {
   CHECK(d.builtin.uav.max_size_m == Approx(0.8));
   CHECK(d.builtin.min_clearance_m == Approx(0.3));
   CHECK(d.builtin.confirm_images == 3);
+  CHECK(d.builtin.max_group_height_m == Approx(1.5));
+  CHECK(d.builtin.streak_tolerance_m == Approx(0.8));
+  CHECK(d.builtin.streak_min_speed_mps == Approx(4.0));
 }
 
 TEST_CASE("bad detect values name the key and the allowed range") {
@@ -52,4 +56,10 @@ TEST_CASE("bad detect values name the key and the allowed range") {
   const auto bad = config::parse_config("detect:\n  every_scans: 0\n", "d.yaml");
   REQUIRE_FALSE(bad.ok());
   CHECK_THAT(bad.describe(), Catch::Contains("detect.every_scans"));
+  // A group limit below the UAV's own height would reject every UAV.
+  const auto low = config::parse_config(
+      "detect:\n  uav:\n    max_height_m: 0.6\n  builtin:\n    max_group_height_m: 0.4\n",
+      "d.yaml");
+  REQUIRE_FALSE(low.ok());
+  CHECK_THAT(low.describe(), Catch::Contains("detect.builtin.max_group_height_m"));
 }

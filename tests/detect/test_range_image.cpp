@@ -71,7 +71,7 @@ TEST_CASE("pixel value weighs normalised distance and intensity as configured") 
   CHECK(by_distance.image().at<std::uint8_t>(v, u) == 191);
 }
 
-TEST_CASE("no-return points take the direction between their neighbours; unscanned stays apart") {
+TEST_CASE("no-return points take the direction between their neighbours, unscanned stays apart") {
   // A sweep along the horizon: returns at the ends, (0,0,0) in between (sky), then a jump.
   std::vector<core::Point> pts;
   const auto at = [](double az_deg, double r) {

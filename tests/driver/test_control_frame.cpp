@@ -1,5 +1,3 @@
-#include "uavtrack/driver/control_frame.hpp"
-
 #include <array>
 #include <catch2/catch.hpp>
 #include <cstdint>
@@ -7,6 +5,7 @@
 #include <vector>
 
 #include "test_bytes.hpp"
+#include "uavtrack/driver/control_frame.hpp"
 #include "uavtrack/driver/crc.hpp"
 
 using namespace uavtrack::driver;
@@ -84,7 +83,7 @@ TEST_CASE("the payload view points into the decoded datagram", "[driver][control
   CHECK(frame->payload.size() == 10);
 }
 
-TEST_CASE("frames of maximum length round-trip; longer ones are refused",
+TEST_CASE("frames of maximum length round-trip, longer ones are refused",
           "[driver][control_frame]") {
   std::vector<std::uint8_t> payload(1385);
   for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<std::uint8_t>(i * 7);

@@ -115,7 +115,7 @@ TEST_CASE("commands with bad fields are refused with the reason") {
   }
 }
 
-TEST_CASE("bounds come from the limits; detection only when available") {
+TEST_CASE("bounds come from the limits, detection only when available") {
   CommandLimits l;
   l.max_abs_position_m = 1000.0;
   l.detect_available = true;

@@ -11,6 +11,7 @@
 #include "uavtrack/core/config_error.hpp"
 #include "uavtrack/core/point.hpp"
 #include "uavtrack/detect/box.hpp"
+#include "uavtrack/detect/nearest_fill.hpp"
 
 namespace uavtrack::detect {
 
@@ -81,11 +82,18 @@ class RangeImage {
 // Scratch buffers of build_range_image, kept between builds so that a detection run allocates
 // (and page-faults) no per-pixel buffers. Holds no result; one workspace per thread.
 struct RangeImageWorkspace {
-  cv::Mat intensity_sum, lit, unscanned, dist, labels, dark, sky, components, stats, centroids,
-      specks;
-  std::vector<int> pixel;
-  std::vector<std::uint8_t> known_direction, value_of_label;
-  std::vector<std::uint32_t> count, fill;
+  // What the returns of one pixel add up to; one cell per pixel, so that projecting a point
+  // touches one place in memory.
+  struct Cell {
+    float nearest_m = 0.0F;  // nearest return; -1 marks a fired direction without a return
+    std::uint32_t reflectivity_sum = 0;
+    std::uint32_t count = 0;  // returns within max_range_m
+  };
+  std::vector<Cell> cells;
+  std::vector<int> pixel;  // per input point: its pixel, -1 for none
+  std::vector<int> speck_labels;
+  cv::Mat unscanned, dark, components, stats, centroids, specks;
+  NearestFillWorkspace fill;
 };
 
 // Builds the image from the integrated points (the paper: 30 scans). (0,0,0) returns mark fired
