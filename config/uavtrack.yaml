@@ -205,8 +205,9 @@ detect:
   # detector yolo: a YOLOv5 ONNX export with one output of 1 x N x (5 + classes). The range
   # image is letterboxed into the input (scaled to fit keeping its aspect ratio, centred, padded
   # with grey 114), scaled by 1/255; a box's score is objectness x class score. Its boxes, best
-  # first, go through cluster and uav above; the first that holds a UAV-sized cluster starts the
-  # track. A model file that is missing or not of this layout stops the daemon at start.
+  # first, go through cluster and uav above; the first that holds a UAV-sized cluster at least
+  # uav.min_clearance_m above the lowest point seen within 1.5 m of it (outside its box) starts
+  # the track. A model file that is missing or not of this layout stops the daemon at start.
   yolo:
     # The ONNX file; "": none (needed when detector is yolo).
     model_path: ""

@@ -24,12 +24,15 @@ inline pipeline::DetectionStageConfig detection_config(const DaemonConfig& c) {
     const detect::YoloConfig yolo = c.detect.yolo;
     const detect::ClusterConfig cluster = c.detect.builtin.cluster;
     const detect::UavSizeConfig size = c.detect.builtin.uav;
-    auto loaded =
-        std::make_shared<detect::YoloDetectorLoad>(detect::make_yolo_detector(yolo, cluster, size));
+    // The same height above the ground as the built-in detector asks for.
+    const detect::GroundClearanceConfig ground{c.detect.builtin.min_clearance_m,
+                                               c.detect.builtin.ground_search_m};
+    auto loaded = std::make_shared<detect::YoloDetectorLoad>(
+        detect::make_yolo_detector(yolo, cluster, size, ground));
     d.detector_error = loaded->error;
-    d.make_detector = [loaded, yolo, cluster, size]() -> std::unique_ptr<detect::Detector> {
+    d.make_detector = [loaded, yolo, cluster, size, ground]() -> std::unique_ptr<detect::Detector> {
       if (loaded->detector) return std::move(loaded->detector);
-      detect::YoloDetectorLoad again = detect::make_yolo_detector(yolo, cluster, size);
+      detect::YoloDetectorLoad again = detect::make_yolo_detector(yolo, cluster, size, ground);
       if (!again.detector) throw std::runtime_error(again.error);
       return std::move(again.detector);
     };

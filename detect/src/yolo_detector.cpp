@@ -39,8 +39,12 @@ cv::Mat run_network(cv::dnn::Net& net, const cv::Mat& blob, int class_id, std::s
 }  // namespace
 
 YoloDetector::YoloDetector(cv::dnn::Net net, YoloConfig config, ClusterConfig cluster,
-                           UavSizeConfig size)
-    : net_(std::move(net)), config_(std::move(config)), cluster_(cluster), size_(size) {}
+                           UavSizeConfig size, GroundClearanceConfig ground)
+    : net_(std::move(net)),
+      config_(std::move(config)),
+      cluster_(cluster),
+      size_(size),
+      ground_(ground) {}
 
 std::vector<Box> YoloDetector::boxes(const cv::Mat& image) {
   if (image.empty()) return {};
@@ -68,13 +72,15 @@ std::vector<Box> YoloDetector::boxes(const cv::Mat& image) {
 
 std::optional<Detection> YoloDetector::detect(const RangeImage& image) {
   for (const Box& box : boxes(image.image())) {
-    if (auto d = box_to_detection(image, box, cluster_, size_)) return d;
+    auto d = box_to_detection(image, box, cluster_, size_);
+    if (d && clear_of_ground(image, *d, ground_)) return d;
   }
   return std::nullopt;
 }
 
 YoloDetectorLoad make_yolo_detector(const YoloConfig& config, const ClusterConfig& cluster,
-                                    const UavSizeConfig& size) {
+                                    const UavSizeConfig& size,
+                                    const GroundClearanceConfig& ground) {
   YoloDetectorLoad out;
   const std::string model = "YOLO model '" + config.model_path + "' (detect.yolo.model_path)";
   if (auto errors = validate(config); !errors.empty()) {
@@ -121,7 +127,7 @@ YoloDetectorLoad make_yolo_detector(const YoloConfig& config, const ClusterConfi
                        : model + ": " + error;
     return out;
   }
-  out.detector = std::make_unique<YoloDetector>(std::move(net), config, cluster, size);
+  out.detector = std::make_unique<YoloDetector>(std::move(net), config, cluster, size, ground);
   return out;
 }
 

@@ -245,3 +245,34 @@ TEST_CASE("a model that is missing, not ONNX or not of YOLOv5's layout is refuse
     CHECK(load.error.find("detect.yolo.input_width") != std::string::npos);
   }
 }
+
+TEST_CASE("a box on a UAV-sized object standing low over the floor gives no start") {
+  TempDir dir("yolo-detector-ground");
+  auto pts = scene();
+  // A floor 0.25 m below the cube's bottom (0.35 m), 3 x 3 m around it: too low for a UAV.
+  for (int i = -15; i <= 15; ++i)
+    for (int j = -15; j <= 15; ++j)
+      pts.push_back({static_cast<float>(kUavCentre.x() + 0.1 * i),
+                     static_cast<float>(kUavCentre.y() + 0.1 * j), 0.1F, 50, 0, kImageTime});
+  const RangeImage image = build_range_image(pts, RangeImageConfig{}, kImageTime);
+  const Letterbox lb = make_letterbox(image.image().size(), {kInputWidth, kInputHeight});
+  const std::vector<std::vector<float>> table = {
+      values({to_input(uav_rect(image), lb), 0.95F, {0.05F, 0.9F, 0.05F}})};
+  const std::string model = write_model(dir, "ground.onnx", table);
+
+  auto strict = make_yolo_detector(config_for(model), ClusterConfig{}, UavSizeConfig{},
+                                   GroundClearanceConfig{0.3, 1.5});
+  INFO(strict.error);
+  REQUIRE(strict.detector);
+  REQUIRE(strict.detector->boxes(image.image()).size() == 1);
+  CHECK_FALSE(strict.detector->detect(image));
+
+  // Asked for 0.2 m only, the same box starts the track on the cube.
+  auto low = make_yolo_detector(config_for(model), ClusterConfig{}, UavSizeConfig{},
+                                GroundClearanceConfig{0.2, 1.5});
+  REQUIRE(low.detector);
+  const auto d = low.detector->detect(image);
+  REQUIRE(d);
+  CHECK(d->cluster_points == kUavPoints);
+  CHECK((d->position - kUavCentre).norm() < 1e-3);
+}

@@ -2,7 +2,8 @@
 // The YOLOv5 detector for users who bring their own ONNX model (we ship none): the range image
 // letterboxed into the network (yolo_letterbox.hpp), the output decoded and thinned by NMS
 // (yolo_decode.hpp), the boxes mapped back to range-image pixels, and the shared box-to-3D step
-// (box_to_3d.hpp) gives the start: the best box whose points hold a cluster of the UAV's size.
+// (box_to_3d.hpp) gives the start: the best box whose points hold a cluster of the UAV's size,
+// clear of the ground seen around it (ground_clearance.hpp).
 
 #include <cstdint>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "uavtrack/detect/box.hpp"
 #include "uavtrack/detect/box_to_3d.hpp"
 #include "uavtrack/detect/detector.hpp"
+#include "uavtrack/detect/ground_clearance.hpp"
 #include "uavtrack/detect/yolo_config.hpp"
 
 namespace uavtrack::detect {
@@ -23,7 +25,8 @@ class YoloDetector final : public Detector {
  public:
   // net: a loaded network whose output has YOLOv5's layout (make_yolo_detector checks it);
   // config: checked by validate().
-  YoloDetector(cv::dnn::Net net, YoloConfig config, ClusterConfig cluster, UavSizeConfig size);
+  YoloDetector(cv::dnn::Net net, YoloConfig config, ClusterConfig cluster, UavSizeConfig size,
+               GroundClearanceConfig ground = {});
 
   std::optional<Detection> detect(const RangeImage& image) override;
   std::string_view name() const override { return "yolo"; }
@@ -43,6 +46,7 @@ class YoloDetector final : public Detector {
   YoloConfig config_;
   ClusterConfig cluster_;
   UavSizeConfig size_;
+  GroundClearanceConfig ground_;
   cv::Mat blob_;  // the network input, reused from run to run
   std::uint64_t failed_runs_ = 0;
   std::string last_failure_;
@@ -57,6 +61,7 @@ struct YoloDetectorLoad {
 // loads it with OpenCV's ONNX importer and runs one pass on a blank input to check that the
 // input size fits and that the output has YOLOv5's layout with a score for class_id.
 YoloDetectorLoad make_yolo_detector(const YoloConfig& config, const ClusterConfig& cluster,
-                                    const UavSizeConfig& size);
+                                    const UavSizeConfig& size,
+                                    const GroundClearanceConfig& ground = {});
 
 }  // namespace uavtrack::detect
