@@ -88,6 +88,10 @@ YoloDetectorLoad make_yolo_detector(const YoloConfig& config, const ClusterConfi
     out.error = "YOLO detector settings: " + core::describe(errors);
     return out;
   }
+  if (auto errors = validate(ground); !errors.empty()) {
+    out.error = "YOLO detector ground clearance: " + core::describe(errors);
+    return out;
+  }
   std::ifstream in(config.model_path, std::ios::binary);
   if (!in) {
     out.error = model + ": cannot open: " + std::strerror(errno);

@@ -268,6 +268,11 @@ TEST_CASE("a box on a UAV-sized object standing low over the floor gives no star
   CHECK_FALSE(strict.detector->detect(image));
 
   // Asked for 0.2 m only, the same box starts the track on the cube.
+  auto bad = make_yolo_detector(config_for(model), ClusterConfig{}, UavSizeConfig{},
+                                GroundClearanceConfig{-0.1, 1.5});
+  CHECK_FALSE(bad.detector);
+  CHECK_THAT(bad.error, Catch::Contains("min_clearance_m"));
+
   auto low = make_yolo_detector(config_for(model), ClusterConfig{}, UavSizeConfig{},
                                 GroundClearanceConfig{0.2, 1.5});
   REQUIRE(low.detector);
