@@ -230,6 +230,8 @@ void BuiltinDetector::check_streaks(const RangeImage& image) {
   std::vector<Eigen::Vector3f>& pts = s.pts;
   pts.clear();
   for (std::uint32_t i : s.group_points) pts.emplace_back(all[i].x, all[i].y, all[i].z);
+  // A looser link admits more chance alignments, so a streak needs a few more points than a
+  // cluster: at least 10 (the first pass's min_points is 8 by default).
   const ClusterConfig wide{c_.streak_tolerance_m, std::max(c_.cluster.min_points, 10)};
   std::vector<std::uint32_t> groups;
   for (const Cluster& cl : euclidean_clusters(pts, wide)) {
