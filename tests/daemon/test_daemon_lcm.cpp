@@ -9,6 +9,7 @@
 
 #include "daemon_lcm_link.hpp"
 #include "daemon_process.hpp"
+#include "daemon_test_config.hpp"
 #include "synthetic_capture.hpp"
 #include "temp_dir.hpp"
 #include "tum_reader.hpp"
@@ -20,20 +21,11 @@ using daemon_test::DaemonLcmLink;
 
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = daemon_test::kLcmUrl;
 constexpr double kSeconds = 8.0;  // of flight in the capture: 800 scans
 
 Eigen::Vector3d position_of(const track_state_t& s) {
   return {s.position[0], s.position[1], s.position[2]};
-}
-
-std::string daemon_config(const Eigen::Vector3d& start) {
-  std::ostringstream y;
-  y << "device:\n  broadcast_bind: 127.0.0.1\n  host_bind: 127.0.0.1\n"
-    << "track:\n  init_mode: position\n  start_position: [" << start.x() << ", " << start.y()
-    << ", " << start.z() << "]\n"
-    << "lcm:\n  url: " << kUrl << "\n";
-  return y.str();
 }
 
 track_command_t command(std::int8_t kind) {
@@ -64,7 +56,7 @@ TEST_CASE("the daemon tracks an emulated flight, obeys and refuses commands, sto
   const std::int64_t last_ns = truth.poses.back().t_ns;
   {
     std::ofstream cfg(dir.file("uavtrack.yaml"));
-    cfg << daemon_config(*truth_at(first_ns));
+    cfg << daemon_test::position_start_config(*truth_at(first_ns));
   }
 
   const daemon_test::PrivateNetns ns("uavtrack-daemon-test-" + std::to_string(getpid()));

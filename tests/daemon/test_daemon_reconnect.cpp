@@ -8,6 +8,7 @@
 
 #include "daemon_lcm_link.hpp"
 #include "daemon_process.hpp"
+#include "daemon_test_config.hpp"
 #include "synthetic_capture.hpp"
 #include "temp_dir.hpp"
 #include "tum_reader.hpp"
@@ -18,7 +19,7 @@ using daemon_test::ChildProcess;
 using daemon_test::DaemonLcmLink;
 
 namespace {
-constexpr const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = daemon_test::kLcmUrl;
 }
 
 TEST_CASE("after 3 s without the LiDAR the daemon reconnects by itself and tracks again") {
@@ -35,10 +36,7 @@ TEST_CASE("after 3 s without the LiDAR the daemon reconnects by itself and track
   REQUIRE(capture::write_synthetic_capture(spec, dir.file("hover.pcap"), dir.file("hover.tum")).ok);
   {
     std::ofstream cfg(dir.file("uavtrack.yaml"));
-    cfg << "device:\n  broadcast_bind: 127.0.0.1\n  host_bind: 127.0.0.1\n"
-        << "track:\n  init_mode: position\n  start_position: [" << hover.x() << ", " << hover.y()
-        << ", " << hover.z() << "]\n"
-        << "lcm:\n  url: " << kUrl << "\n";
+    cfg << daemon_test::position_start_config(hover);
   }
 
   const daemon_test::PrivateNetns ns("uavtrack-reconnect-test-" + std::to_string(getpid()));
