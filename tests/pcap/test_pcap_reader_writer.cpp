@@ -19,6 +19,28 @@ void write_all(const std::string& path, const std::vector<char>& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
+void put32(std::vector<char>& b, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+// A little-endian pcapng: section header, one Ethernet interface whose time unit is one second
+// (if_tsresol = 10^0), then one 60-byte enhanced packet block per entry of seconds.
+std::vector<char> pcapng_in_seconds(const std::vector<std::uint64_t>& seconds) {
+  std::vector<char> b;
+  for (std::uint32_t v : {0x0A0D0D0Au, 28u, 0x1A2B3C4Du, 1u, 0xFFFFFFFFu, 0xFFFFFFFFu, 28u})
+    put32(b, v);  // version 1.0, section length unknown
+  for (std::uint32_t v : {1u, 32u, 1u, 65535u, 0x00010009u, 0u, 0u, 32u})
+    put32(b, v);  // link type 1, snap length, option 9 of length 1 holding 0, end of options
+  for (const std::uint64_t t : seconds) {
+    for (std::uint32_t v : {6u, 92u, 0u, static_cast<std::uint32_t>(t >> 32),
+                            static_cast<std::uint32_t>(t), 60u, 60u})
+      put32(b, v);
+    b.insert(b.end(), 60, '\0');
+    put32(b, 92u);
+  }
+  return b;
+}
+
 // Writes n datagrams of 100 bytes, 400 us apart.
 void write_capture(const std::string& path, int n) {
   PcapWriter w(path);
@@ -85,6 +107,19 @@ TEST_CASE("bad captures: a clear error naming the file and where, records before
     CHECK(r.next(rec) == PcapReader::Next::error);
     CHECK_THAT(r.error(), Catch::Contains("cut.pcap") && Catch::Contains("record 4") &&
                               Catch::Contains("offset 498"));
+  }
+  SECTION("a capture time beyond int64 nanoseconds") {
+    const std::string path = dir.file("far.pcapng");
+    write_all(path, pcapng_in_seconds({1'700'000'000, 10'000'000'000}));
+    PcapReader r(path);
+    REQUIRE(r.ok());
+    PcapRecord rec;
+    REQUIRE(r.next(rec) == PcapReader::Next::record);
+    CHECK(rec.t_ns == 1'700'000'000'000'000'000LL);
+    CHECK(r.next(rec) == PcapReader::Next::error);
+    CHECK_THAT(r.error(), Catch::Contains("far.pcapng") && Catch::Contains("record 2") &&
+                              Catch::Contains("out of range"));
+    CHECK(r.records() == 1);
   }
   SECTION("corrupt record header") {
     const std::string path = dir.file("corrupt.pcap");

@@ -73,11 +73,20 @@ PcapReader::Next PcapReader::next(PcapRecord& r) {
              std::to_string(before >= 0 ? before : offset()) + ": " + pcap_geterr(handle_->pcap);
     return Next::error;
   }
+  // ns: opened with nano precision. A pcapng interface may declare any time resolution, so a
+  // corrupt one can put the time beyond what int64 nanoseconds hold (year 2262).
+  std::int64_t t_ns = 0;
+  if (__builtin_mul_overflow(static_cast<std::int64_t>(header->ts.tv_sec), 1'000'000'000, &t_ns) ||
+      __builtin_add_overflow(t_ns, static_cast<std::int64_t>(header->ts.tv_usec), &t_ns)) {
+    error_ = path_ + ": record " + std::to_string(records_ + 1) + " at byte offset " +
+             std::to_string(before >= 0 ? before : offset()) + ": capture time " +
+             std::to_string(header->ts.tv_sec) + " s is out of range (after the year 2262)";
+    return Next::error;
+  }
   ++records_;
   offset_ += 16 + static_cast<std::int64_t>(header->caplen);
   r.index = records_;
-  r.t_ns = static_cast<std::int64_t>(header->ts.tv_sec) * 1'000'000'000 +
-           static_cast<std::int64_t>(header->ts.tv_usec);  // ns: opened with nano precision
+  r.t_ns = t_ns;
   r.original_length = header->len;
   r.bytes = {data, header->caplen};
   return Next::record;
