@@ -200,6 +200,22 @@ detect:
     # size fits uav.
     streak_tolerance_m: 0.6
     streak_min_speed_mps: 3.0
+    # When there is still none: a far UAV returns a point every few scans, too few for a cluster.
+    # The points of the last window_s (s [0, 10]; 0: off) that belonged to groups too small to
+    # judge alone (not tall, clear of the ground, nowhere the scene was seen twice while the
+    # background was learnt) are searched for a straight track: at least
+    # min_points [3, 10000] within tolerance_m (m [0.01, 5]) of a constant velocity of at most
+    # max_speed_mps (m/s [0.1, 100]), spread over min_span_s (s [0.01, window_s]), whose
+    # motion-compensated size fits uav; its place now goes through the checks above, and no
+    # other remembered point may move along with it. Only the newest max_points
+    # [min_points, 100000] are searched.
+    sparse:
+      window_s: 1.0
+      min_points: 8
+      tolerance_m: 0.3
+      min_span_s: 0.4
+      max_speed_mps: 15.0
+      max_points: 256
   # The detector: builtin (needs no model) or yolo (YOLOv5 with your own ONNX model; none ships).
   detector: builtin
   # detector yolo: a YOLOv5 ONNX export with one output of 1 x N x (5 + classes). The range

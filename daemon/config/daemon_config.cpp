@@ -410,6 +410,17 @@ std::vector<Field> make_schema() {
       number("detect.builtin.streak_tolerance_m", UT_FIELD(detect.builtin.streak_tolerance_m)));
   f.push_back(
       number("detect.builtin.streak_min_speed_mps", UT_FIELD(detect.builtin.streak_min_speed_mps)));
+  f.push_back(number("detect.builtin.sparse.window_s", UT_FIELD(detect.builtin.sparse.window_s)));
+  f.push_back(integer("detect.builtin.sparse.min_points",
+                      UT_FIELD(detect.builtin.sparse.min_points), 3, 10000));
+  f.push_back(
+      number("detect.builtin.sparse.tolerance_m", UT_FIELD(detect.builtin.sparse.tolerance_m)));
+  f.push_back(
+      number("detect.builtin.sparse.min_span_s", UT_FIELD(detect.builtin.sparse.min_span_s)));
+  f.push_back(
+      number("detect.builtin.sparse.max_speed_mps", UT_FIELD(detect.builtin.sparse.max_speed_mps)));
+  f.push_back(integer("detect.builtin.sparse.max_points",
+                      UT_FIELD(detect.builtin.sparse.max_points), 3, 100000));
   f.push_back(
       choice<DetectorKind>("detect.detector", UT_FIELD(detect.detector),
                            {{"builtin", DetectorKind::builtin}, {"yolo", DetectorKind::yolo}}));

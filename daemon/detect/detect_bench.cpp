@@ -5,12 +5,38 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <random>
 
 #include "capture_scans.hpp"
 #include "detection_stage.hpp"
 #include "synthetic_stream.hpp"
+#include "uavtrack/detect/sparse_track.hpp"
 
 namespace uavtrack::detect_cli {
+
+namespace {
+// The sparse-track search at its bound: max_points remembered points scattered in a cube. In a
+// small cube every pair gathers enough points and the refinement budget ends the search; in a
+// large one the speed limit prunes most pairs; in between, every pair's count runs in full.
+void bench_sparse_worst(const detect::BuiltinDetectorConfig& c, DetectBenchResult& r) {
+  constexpr int kSearches = 10;
+  for (const double side : {3.0, 10.0, 30.0}) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<detect::TimedPoint> pts;
+    for (int i = 0; i < c.sparse.max_points; ++i)
+      pts.push_back({Eigen::Vector3d(20.0 + side * u(rng), side * u(rng), side * u(rng)),
+                     -c.sparse.window_s * u(rng)});
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kSearches; ++k) detect::find_sparse_tracks(pts, c.sparse, c.uav);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
+        kSearches;
+    if (ms > r.sparse_worst_ms) r.sparse_worst_ms = ms, r.sparse_worst_side_m = side;
+  }
+  r.sparse_points = c.sparse.max_points;
+}
+}  // namespace
 
 DetectBenchResult bench_detect(const std::string& capture, int runs) {
   DetectBenchResult r;
@@ -61,6 +87,7 @@ DetectBenchResult bench_detect(const std::string& capture, int runs) {
     r.mean_ms = total / timed;
     r.image_mean_ms = image_total / timed;
   }
+  bench_sparse_worst(dc.builtin, r);
   return r;
 }
 
@@ -85,14 +112,20 @@ void add_detect_bench(CLI::App& bench) {
     if (a->json) {
       std::printf(
           "{\"runs\": %d, \"points_per_image\": %d, \"mean_ms\": %.3f, \"max_ms\": %.3f, "
-          "\"image_mean_ms\": %.3f}\n",
-          r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms);
+          "\"image_mean_ms\": %.3f, \"sparse_points\": %d, \"sparse_worst_ms\": %.3f, "
+          "\"sparse_worst_side_m\": %.0f}\n",
+          r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms, r.sparse_points,
+          r.sparse_worst_ms, r.sparse_worst_side_m);
       return;
     }
     std::printf(
         "%d detection runs on %d points each: %.2f ms mean, %.2f ms max (range image "
         "alone %.2f ms)\n",
         r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms);
+    std::printf(
+        "sparse-track search at its bound (%d remembered points; slowest in a %.0f m cube): "
+        "%.2f ms, within a detection run that finds no cluster\n",
+        r.sparse_points, r.sparse_worst_side_m, r.sparse_worst_ms);
   });
 }
 

@@ -16,6 +16,11 @@ struct DetectBenchResult {
   double mean_ms = 0.0;
   double max_ms = 0.0;
   double image_mean_ms = 0.0;  // of which the range image
+  // The sparse-track search at its bound: max_points remembered points in the cube (of three
+  // sizes) where it is slowest, mean of 10 searches.
+  int sparse_points = 0;
+  double sparse_worst_ms = 0.0;
+  double sparse_worst_side_m = 0.0;
   std::string error;
 };
 

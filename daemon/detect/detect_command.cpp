@@ -97,15 +97,17 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
     const auto& c = b->counters();
     std::printf(
         "built-in detector: %llu small groups; rejected: %llu size, %llu tall group, %llu "
-        "clearance, %llu neighbours, %llu below, %llu background; %llu fast streaks judged; %llu "
-        "unconfirmed\n",
+        "clearance, %llu neighbours, %llu below, %llu background; %llu fast streaks and %llu sparse "
+        "tracks judged; %llu unconfirmed\n",
         static_cast<unsigned long long>(c.groups), static_cast<unsigned long long>(c.rejected_size),
         static_cast<unsigned long long>(c.rejected_tall),
         static_cast<unsigned long long>(c.rejected_clearance),
         static_cast<unsigned long long>(c.rejected_neighbours),
         static_cast<unsigned long long>(c.rejected_below),
         static_cast<unsigned long long>(c.rejected_background),
-        static_cast<unsigned long long>(c.streaks), static_cast<unsigned long long>(c.unconfirmed));
+        static_cast<unsigned long long>(c.streaks),
+        static_cast<unsigned long long>(c.sparse_tracks),
+        static_cast<unsigned long long>(c.unconfirmed));
   }
   if (!a.json)
     std::printf("%llu detection runs, %llu detections, %llu images written\n",

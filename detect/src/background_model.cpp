@@ -53,15 +53,27 @@ bool BackgroundModel::is_static(std::uint64_t k) const {
          it->second.images >= std::max(1.0, c_.static_fraction * static_cast<double>(images_));
 }
 
-bool BackgroundModel::is_background(const Eigen::Vector3f& p) const {
+template <typename Pred>
+bool BackgroundModel::in_or_next_to(const Eigen::Vector3f& p, Pred voxel_holds) const {
   const std::uint64_t k = key(p);
-  if (is_static(k)) return true;  // the common case: one look-up
+  if (voxel_holds(k)) return true;  // the common case: one look-up
   const std::int64_t x = unpack(k, 42), y = unpack(k, 21), z = unpack(k, 0);
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz)
-        if ((dx | dy | dz) != 0 && is_static(pack(x + dx, y + dy, z + dz))) return true;
+        if ((dx | dy | dz) != 0 && voxel_holds(pack(x + dx, y + dy, z + dz))) return true;
   return false;
+}
+
+bool BackgroundModel::is_background(const Eigen::Vector3f& p) const {
+  return in_or_next_to(p, [this](std::uint64_t k) { return is_static(k); });
+}
+
+bool BackgroundModel::seen_while_learning(const Eigen::Vector3f& p, int min_images) const {
+  return in_or_next_to(p, [&](std::uint64_t k) {
+    const auto it = voxels_.find(k);
+    return it != voxels_.end() && it->second.images >= min_images;
+  });
 }
 
 void BackgroundModel::rebuild_ground() const {

@@ -13,8 +13,50 @@ namespace {
 using voxel_key::pack;
 using Cell = std::array<std::int64_t, 3>;
 
+// A remembered point is nowhere the learnt scene held points in this many images: a box's top
+// seen edge-on is too sparse to be static background, but is seen again and again. A UAV passing
+// by while the model learnt leaves a voxel seen once at a far UAV's rate of returns.
+constexpr int kSparseSeenImages = 2;
+
 std::int64_t cell_of(double v, double inv) {
   return static_cast<std::int64_t>(std::floor(v * inv));
+}
+
+// A track of sparse points as a detection at the image's time; its box: the pixels of its points.
+Detection sparse_detection(const RangeImage& image, const SparseTrack& tr,
+                           std::span<const TimedPoint> pts, int min_points) {
+  Detection d;
+  d.position = tr.position;
+  d.velocity = tr.velocity;
+  d.extent = tr.extent;
+  d.cluster_points = static_cast<int>(tr.members.size());
+  d.range_m = tr.position.norm();
+  int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
+  for (std::uint32_t i : tr.members) {
+    const Eigen::Vector3f p = pts[i].p.cast<float>();
+    int u = 0, v = 0;
+    if (!image.project(p.x(), p.y(), p.z(), u, v)) continue;
+    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+  }
+  if (u1 >= u0) d.box.rect = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  d.box.score = d.score = static_cast<float>(
+      std::min(1.0, static_cast<double>(tr.members.size()) / (2.0 * min_points)));
+  return d;
+}
+
+// Another point, moved back along the track to the image's time, lies within isolation_m of the
+// track's box.
+bool moves_with_company(std::span<const TimedPoint> pts, const SparseTrack& tr, const Cluster& box,
+                        double isolation_m) {
+  std::vector<std::uint8_t> member(pts.size(), 0);
+  for (std::uint32_t i : tr.members) member[i] = 1;
+  const double r2 = isolation_m * isolation_m;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (member[i]) continue;
+    const Eigen::Vector3d q = pts[i].p - tr.velocity * pts[i].t_s;
+    if ((q.cwiseMax(box.min).cwiseMin(box.max) - q).squaredNorm() <= r2) return true;
+  }
+  return false;
 }
 }  // namespace
 
@@ -36,6 +78,8 @@ struct BuiltinDetector::Scratch {
   std::vector<std::uint32_t> group_points, members;
   std::vector<Eigen::Vector3f> pts;
   std::vector<core::Point> fresh;
+  std::vector<TimedPoint> timed;
+  std::vector<std::uint32_t> marked;  // groups marked in own_group, to unmark
 
   std::uint32_t find(std::uint32_t a) {  // union-find root, with path halving
     while (group_of_voxel[a] != a) a = group_of_voxel[a] = group_of_voxel[group_of_voxel[a]];
@@ -68,6 +112,7 @@ core::ConfigErrors validate(const BuiltinDetectorConfig& c) {
   if (c.streak_tolerance_m != 0.0)
     core::check_range(e, "streak_tolerance_m", c.streak_tolerance_m, c.cluster.tolerance_m, 5.0);
   core::check_range(e, "streak_min_speed_mps", c.streak_min_speed_mps, 0.1, 100.0);
+  prefixed(validate(c.sparse), "sparse.");
   core::check_range(e, "max_background_fraction", c.max_background_fraction, 0.0, 1.0);
   core::check_range(e, "confirm_images", c.confirm_images, 1, 100);
   core::check_range(e, "confirm_distance_m", c.confirm_distance_m, 0.01, 10.0);
@@ -181,6 +226,11 @@ std::optional<Rejection> BuiltinDetector::judge(const RangeImage& image, const C
   return std::nullopt;
 }
 
+bool BuiltinDetector::group_is_tall(std::uint32_t g) const {
+  return static_cast<double>(s_->hi[g][2] - s_->lo[g][2] + 1) * c_.group_voxel_m >
+         c_.max_group_height_m + 1e-9;
+}
+
 void BuiltinDetector::check(const RangeImage& image, std::span<const std::uint32_t> group,
                             std::uint32_t group_id) {
   const auto all = image.points();
@@ -189,9 +239,7 @@ void BuiltinDetector::check(const RangeImage& image, std::span<const std::uint32
   for (std::uint32_t i : group) pts.emplace_back(all[i].x, all[i].y, all[i].z);
   // A group taller than a UAV: its clusters are parts of a larger object (a far person's torso
   // and head are sampled too sparsely to cluster together, yet their voxels join).
-  const bool tall =
-      static_cast<double>(s_->hi[group_id][2] - s_->lo[group_id][2] + 1) * c_.group_voxel_m >
-      c_.max_group_height_m + 1e-9;
+  const bool tall = group_is_tall(group_id);
   s_->own_group[group_id] = 1;  // the group's other points are no neighbours of its clusters
   for (const Cluster& cl : euclidean_clusters(pts, c_.cluster)) {
     const auto reject = [&](Rejection why) {
@@ -257,6 +305,84 @@ void BuiltinDetector::check_streaks(const RangeImage& image) {
       continue;
     }
     candidates_.push_back(*d);
+  }
+}
+
+void BuiltinDetector::remember_sparse(const RangeImage& image) {
+  // The newest scans' points of the groups too small to be judged alone (and of those up to
+  // twice that: a far UAV's group may reach min_points by chance and still fail), not tall, clear
+  // of the ground, and nowhere the learnt scene was seen twice. Once the background is learnt:
+  // before, a static point may not yet be known.
+  const auto all = image.points();
+  Scratch& s = *s_;
+  core::TimeNs newest = sparse_until_ns_;
+  for (std::size_t a = 0; a < s.small.size();) {
+    std::size_t b = a;
+    while (b < s.small.size() && s.small[b].first == s.small[a].first) ++b;
+    if (static_cast<int>(b - a) < 2 * c_.cluster.min_points && !group_is_tall(s.small[a].first))
+      for (std::size_t k = a; k < b; ++k) {
+        const core::Point& p = all[s.small[k].second];
+        if (p.t_ns <= sparse_until_ns_) continue;
+        newest = std::max(newest, p.t_ns);
+        const Eigen::Vector3f q(p.x, p.y, p.z);
+        // A UAV's every point clears the ground (its lowest must): far floor is sampled too
+        // sparsely to be learnt as background.
+        double ground = 0.0;
+        if (ground_at(q.cast<double>(), ground) && p.z - ground < c_.min_clearance_m) continue;
+        if (!background_.seen_while_learning(q, kSparseSeenImages))
+          sparse_points_.push_back({q, p.t_ns});
+      }
+    a = b;
+  }
+  for (const core::Point& p : all) newest = std::max(newest, p.t_ns);
+  sparse_until_ns_ = newest;
+  // Kept in time order: each image adds only points newer than the last image's.
+  const core::TimeNs oldest =
+      image.t_ns -
+      static_cast<core::TimeNs>(c_.sparse.window_s * static_cast<double>(core::kNsPerSecond));
+  while (!sparse_points_.empty() && sparse_points_.front().t_ns < oldest)
+    sparse_points_.pop_front();
+}
+
+void BuiltinDetector::check_sparse_tracks(const RangeImage& image) {
+  Scratch& s = *s_;
+  s.timed.clear();
+  for (const RememberedPoint& r : sparse_points_)
+    s.timed.push_back({r.p.cast<double>(), core::to_seconds(r.t_ns - image.t_ns)});
+  const double inv = 1.0 / c_.group_voxel_m;
+  for (const SparseTrack& tr : find_sparse_tracks(s.timed, c_.sparse, c_.uav)) {
+    ++counters_.sparse_tracks;
+    const Detection d = sparse_detection(image, tr, s.timed, c_.sparse.min_points);
+    Cluster cl;
+    cl.centre = d.position;
+    cl.min = d.position - 0.5 * d.extent;
+    cl.max = d.position + 0.5 * d.extent;
+    const auto reject = [&](Rejection why) {
+      rejected_.push_back(RejectedCluster{cl.centre, cl.extent(), d.cluster_points, why});
+    };
+    // Nothing else remembered moves along with it: a far person's head and legs do.
+    if (moves_with_company(s.timed, tr, cl, c_.isolation_m)) {
+      ++counters_.rejected_neighbours;
+      reject(Rejection::neighbours);
+      continue;
+    }
+    // The track's points in this image are its own, not neighbours.
+    s.marked.clear();
+    for (std::uint32_t i : tr.members) {
+      const Eigen::Vector3d& p = s.timed[i].p;
+      const std::uint32_t v =
+          s.voxel_of_key.find(pack(cell_of(p.x(), inv), cell_of(p.y(), inv), cell_of(p.z(), inv)));
+      if (v == VoxelIndex::kNone) continue;
+      const std::uint32_t g = s.group_of_voxel[v];
+      if (!s.own_group[g]) s.own_group[g] = 1, s.marked.push_back(g);
+    }
+    const auto why = judge(image, cl, d, {});  // its points are not background: none was kept
+    for (std::uint32_t g : s.marked) s.own_group[g] = 0;
+    if (why) {
+      reject(*why);
+      continue;
+    }
+    candidates_.push_back(d);
   }
 }
 
@@ -382,6 +508,10 @@ std::optional<Detection> BuiltinDetector::detect(const RangeImage& image) {
     a = b;
   }
   if (candidates_.empty() && c_.streak_tolerance_m > 0.0) check_streaks(image);
+  if (c_.sparse.window_s > 0.0 && background_.frozen()) {
+    remember_sparse(image);
+    if (candidates_.empty()) check_sparse_tracks(image);
+  }
   std::stable_sort(candidates_.begin(), candidates_.end(),
                    [](const Detection& a, const Detection& b) { return a.range_m < b.range_m; });
   return confirm(image.t_ns);

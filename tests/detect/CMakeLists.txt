@@ -6,6 +6,7 @@ uavtrack_add_test(detect_nearest_fill test_nearest_fill.cpp LIBS uavtrack_detect
 uavtrack_add_test(detect_polynomial_atan2 test_polynomial_atan2.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_box_to_3d test_box_to_3d.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_ground_clearance test_ground_clearance.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_sparse_track test_sparse_track.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_builtin_detector test_builtin_detector.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_voxel_index test_voxel_index.cpp LIBS uavtrack_detect)
 target_include_directories(detect_voxel_index PRIVATE ${PROJECT_SOURCE_DIR}/detect/src)

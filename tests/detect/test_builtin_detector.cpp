@@ -1,7 +1,8 @@
 // The built-in detector: a UAV-sized cluster in free space is taken, also 0.5 m above the floor;
 // a person standing on the floor, a far person sampled into separate fragments, a box on the
 // floor and a blob next to a wall are not; a fast UAV's fragmented streak is joined by the second
-// pass; confirmation over two images.
+// pass; a far UAV's few returns over a second are found by the third, but not with company moving
+// along or on a surface seen while the model learnt; confirmation over two images.
 #include <catch2/catch.hpp>
 #include <functional>
 
@@ -170,6 +171,88 @@ TEST_CASE("streak fragments are not joined when the second pass is off or nothin
   CHECK(still.counters().streaks == 0);
 }
 
+namespace {
+// A far UAV (Eq. 5: about 0.1 returns per scan at 34 m): one return every 0.1 s from t = 0.8 s
+// (after a background model of 5 images has been learnt), flying at 4 m/s towards the sensor;
+// each image of 0.3 s holds three. with_company: the same returns 0.8 m lower as well, as a far
+// person's head and shoulders move together.
+constexpr double kSparseFrom = 0.8;
+Eigen::Vector3d sparse_uav_at(double t) { return {22.0 - 4.0 * t, 2.0, 0.5}; }
+Objects sparse_uav(bool with_company = false) {
+  return [with_company](std::vector<core::Point>& p, std::mt19937&, core::TimeNs t0,
+                        core::TimeNs t1) {
+    std::mt19937 rng(3);  // the same jitter for a return in every image that holds it
+    std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+    for (int j = 0; j < 40; ++j) {
+      const core::TimeNs t = static_cast<core::TimeNs>((kSparseFrom + 0.1 * j) * 1e9) + 50'000'000;
+      const Eigen::Vector3d at = sparse_uav_at(core::to_seconds(t));
+      const Eigen::Vector3d e(jitter(rng), jitter(rng), jitter(rng));
+      if (t <= t0 || t > t1) continue;
+      p.push_back(detect_test::point(at.x() + e.x(), at.y() + e.y(), at.z() + e.z(), 20, t));
+      if (with_company)
+        p.push_back(
+            detect_test::point(at.x() - e.x(), at.y() - e.y(), at.z() - 0.8 - e.z(), 45, t));
+    }
+  };
+}
+detect::BuiltinDetectorConfig quick_learning() {
+  detect::BuiltinDetectorConfig c;
+  c.background.learn_images = 5;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("a far UAV's few returns over a second are found as a sparse track") {
+  detect::BuiltinDetector d(quick_learning());
+  std::optional<detect::Detection> found;
+  int k = 0;
+  for (; k < 20 && !found; ++k) found = d.detect(scene(k, sparse_uav()));
+  REQUIRE(found);
+  CHECK(d.counters().sparse_tracks > 0);
+  CHECK(d.counters().streaks == 0);  // never more than three returns in an image
+  // The first return at 0.85 s, the eighth at 1.55 s: a track in the image ending 1.6 s,
+  // confirmed by the next.
+  const double t1 = core::to_seconds(static_cast<core::TimeNs>(k - 1 + 3) * kScan);
+  CHECK(t1 == Approx(1.7));
+  CHECK((found->position - sparse_uav_at(t1)).norm() < 0.15);
+  CHECK((found->velocity - Eigen::Vector3d(-4.0, 0.0, 0.0)).norm() < 0.5);
+  CHECK(found->cluster_points >= 8);
+  CHECK(found->box.rect.area() > 0);
+}
+
+TEST_CASE("sparse returns are not a UAV with the sparse pass off or with company moving along") {
+  detect::BuiltinDetectorConfig off = quick_learning();
+  off.sparse.window_s = 0.0;
+  detect::BuiltinDetector d(off);
+  CHECK_FALSE(run(d, 20, sparse_uav()));
+  CHECK(d.counters().sparse_tracks == 0);
+  detect::BuiltinDetectorConfig wide = quick_learning();
+  wide.isolation_m = 1.0;  // the company 0.8 m below is within it
+  detect::BuiltinDetector alone(wide), accompanied(wide);
+  CHECK(run(alone, 20, sparse_uav()));
+  CHECK_FALSE(run(accompanied, 20, sparse_uav(true)));
+  CHECK(accompanied.counters().sparse_tracks > 0);
+  CHECK(accompanied.counters().rejected_neighbours > 0);
+}
+
+TEST_CASE("a sparsely sampled static surface seen while the model learnt gives no sparse track") {
+  // A box's top seen edge-on: three returns every 0.1 s anywhere on 2 x 1.2 m, from the start.
+  // Too sparse for its voxels to be static background, but seen again and again while learning.
+  const auto top = [](std::vector<core::Point>& p, std::mt19937&, core::TimeNs t0,
+                      core::TimeNs t1) {
+    for (int j = 0; j < 3 * 80; ++j) {
+      const core::TimeNs t = core::TimeNs{j} * 33'333'333 + 10'000'000;
+      if (t <= t0 || t > t1) continue;
+      std::mt19937 rng(static_cast<unsigned>(j));  // a return's place: the same in every image
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      p.push_back(detect_test::point(15.0 + 2.0 * u(rng), -4.0 + 1.2 * u(rng), -0.5, 75, t));
+    }
+  };
+  detect::BuiltinDetector d;  // the default: 30 images learnt
+  CHECK_FALSE(run(d, 70, top));
+  CHECK(d.counters().sparse_tracks == 0);
+}
+
 TEST_CASE("a candidate that jumps between images is not confirmed") {
   detect::BuiltinDetector d;
   int k = 0;
@@ -188,10 +271,12 @@ TEST_CASE("built-in detector configuration errors name the parameter") {
   c.confirm_images = 0;
   c.max_group_height_m = 0.5;   // below uav.max_height_m (0.6): every UAV would be rejected
   c.streak_tolerance_m = -1.0;  // 0 (off) or at least the cluster tolerance
+  c.sparse.tolerance_m = 0.0;
   const auto e = detect::validate(c);
-  REQUIRE(e.size() == 4);
+  REQUIRE(e.size() == 5);
   CHECK(e[0].parameter == "cluster.tolerance_m");
   CHECK(e[1].parameter == "max_group_height_m");
   CHECK(e[2].parameter == "streak_tolerance_m");
-  CHECK(e[3].parameter == "confirm_images");
+  CHECK(e[3].parameter == "sparse.tolerance_m");
+  CHECK(e[4].parameter == "confirm_images");
 }

@@ -29,7 +29,9 @@ TEST_CASE("detect keys are read into the detection settings") {
       "detect:\n  integrate_scans: 20\n  every_scans: 5\n  image:\n    width: 512\n"
       "  cluster:\n    min_points: 12\n  uav:\n    max_size_m: 0.8\n    min_clearance_m: 0.3\n"
       "  builtin:\n    confirm_images: 3\n    max_group_height_m: 1.5\n"
-      "    streak_tolerance_m: 0.8\n    streak_min_speed_mps: 4\n",
+      "    streak_tolerance_m: 0.8\n    streak_min_speed_mps: 4\n"
+      "    sparse:\n      window_s: 1.5\n      min_points: 10\n      tolerance_m: 0.25\n"
+      "      min_span_s: 0.6\n      max_speed_mps: 12\n      max_points: 300\n",
       "d.yaml");
   REQUIRE(r.ok());
   const auto d = config::detection_config(r.config);
@@ -43,6 +45,19 @@ TEST_CASE("detect keys are read into the detection settings") {
   CHECK(d.builtin.max_group_height_m == Approx(1.5));
   CHECK(d.builtin.streak_tolerance_m == Approx(0.8));
   CHECK(d.builtin.streak_min_speed_mps == Approx(4.0));
+  CHECK(d.builtin.sparse.window_s == Approx(1.5));
+  CHECK(d.builtin.sparse.min_points == 10);
+  CHECK(d.builtin.sparse.tolerance_m == Approx(0.25));
+  CHECK(d.builtin.sparse.min_span_s == Approx(0.6));
+  CHECK(d.builtin.sparse.max_speed_mps == Approx(12.0));
+  CHECK(d.builtin.sparse.max_points == 300);
+}
+
+TEST_CASE("a bad sparse-track value names its key") {
+  const auto r = config::parse_config("detect:\n  builtin:\n    sparse:\n      min_span_s: 5\n",
+                                      "d.yaml");  // window_s is 1
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.describe(), Catch::Contains("detect.builtin.sparse.min_span_s"));
 }
 
 TEST_CASE("bad detect values name the key and the allowed range") {

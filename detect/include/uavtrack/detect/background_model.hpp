@@ -37,12 +37,18 @@ class BackgroundModel {
 
   // The point lies in a background voxel or one of its 26 neighbours.
   bool is_background(const Eigen::Vector3f& p) const;
+  // The point lies in or next to a voxel that held points in at least min_images learnt images:
+  // stricter than is_background, for a surface sampled too sparsely to be static (a box's top
+  // seen edge-on).
+  bool seen_while_learning(const Eigen::Vector3f& p, int min_images) const;
   // Lowest background height within ground_search_m of (x, y); false when none is known.
   bool ground_below(double x, double y, double& z) const;
 
  private:
   std::uint64_t key(const Eigen::Vector3f& p) const;
   bool is_static(std::uint64_t key) const;
+  template <typename Pred>
+  bool in_or_next_to(const Eigen::Vector3f& p, Pred voxel_holds) const;
   void rebuild_ground() const;
 
   BackgroundConfig c_;

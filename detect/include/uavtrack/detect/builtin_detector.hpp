@@ -7,9 +7,11 @@
 // it. Once a background model of the static scene has been learnt over the first images, groups
 // made of background are dropped too (static clutter). When an image holds no candidate, the
 // small groups' points are clustered again more loosely, joining the fragments of a fast UAV's
-// sparse streak. A candidate must be seen at consistent places in confirm_images consecutive
-// images.
+// sparse streak. When there is still none, the sparse points of the last second (a far UAV's few
+// returns) are searched for a straight track of constant velocity (sparse_track.hpp). A candidate
+// must be seen at consistent places in confirm_images consecutive images.
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -18,6 +20,7 @@
 #include "uavtrack/detect/background_model.hpp"
 #include "uavtrack/detect/box_to_3d.hpp"
 #include "uavtrack/detect/detector.hpp"
+#include "uavtrack/detect/sparse_track.hpp"
 
 namespace uavtrack::detect {
 
@@ -42,6 +45,12 @@ struct BuiltinDetectorConfig {
   // fits the UAV.
   double streak_tolerance_m = 0.6;
   double streak_min_speed_mps = 3.0;
+  // When there is still no candidate: the points of the last sparse.window_s that belonged to
+  // groups too small to judge alone (under twice cluster.min_points, not tall, clear of the
+  // ground, nowhere the scene was seen twice while the background was learnt) are searched for a
+  // track of constant velocity; its position now goes through the same checks, and no other
+  // remembered point may move along within isolation_m of it.
+  SparseTrackConfig sparse;
   double max_background_fraction = 0.5;  // learnt model: a group mostly background is static
   int confirm_images = 2;                // consecutive images with a consistent candidate
   double confirm_distance_m = 0.5;       // between the prediction and the next candidate
@@ -58,7 +67,8 @@ struct BuiltinCounters {
   std::uint64_t rejected_background = 0;
   std::uint64_t rejected_neighbours = 0;
   std::uint64_t rejected_below = 0;
-  std::uint64_t streaks = 0;  // fast streaks of several groups judged (second pass)
+  std::uint64_t streaks = 0;        // fast streaks of several groups judged (second pass)
+  std::uint64_t sparse_tracks = 0;  // tracks of sparse points judged (third pass)
   std::uint64_t unconfirmed = 0;
 };
 
@@ -91,6 +101,9 @@ class BuiltinDetector final : public Detector {
   void group_voxels(const RangeImage& image);
   void check(const RangeImage& image, std::span<const std::uint32_t> members, std::uint32_t group);
   void check_streaks(const RangeImage& image);
+  void remember_sparse(const RangeImage& image);
+  void check_sparse_tracks(const RangeImage& image);
+  bool group_is_tall(std::uint32_t group) const;
   Box box_of(const RangeImage& image, std::span<const std::uint32_t> members) const;
   // The checks after the size: clearance, nothing below, free space, not background (the
   // groups marked in the scratch's own_group are the object's own points).
@@ -107,6 +120,12 @@ class BuiltinDetector final : public Detector {
   core::TimeNs learnt_until_ns_ = 0;  // points up to here were learnt (images overlap)
   bool learnt_any_ = false;
   std::unique_ptr<Scratch> s_;
+  struct RememberedPoint {
+    Eigen::Vector3f p;
+    core::TimeNs t_ns;
+  };
+  std::deque<RememberedPoint> sparse_points_;  // the last sparse.window_s, oldest first
+  core::TimeNs sparse_until_ns_ = 0;           // points up to here were looked at
   std::optional<Detection> pending_;  // the last image's candidate, waiting for confirmation
   core::TimeNs pending_t_ns_ = 0;
   int pending_count_ = 0;
