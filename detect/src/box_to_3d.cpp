@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "linear_motion_fit.hpp"
 #include "voxel_index.hpp"
 #include "voxel_key.hpp"
 
@@ -120,27 +121,15 @@ std::optional<Detection> detection_from_cluster(const RangeImage& image,
                                                 const Box& box, const UavSizeConfig& size) {
   if (members.empty()) return std::nullopt;
   const auto pts = image.points();
-  // Least squares of position against time: p(t) = mean + v (t - t_mean).
-  double t_mean = 0.0;
-  Eigen::Vector3d p_mean = Eigen::Vector3d::Zero();
-  for (std::uint32_t i : members) {
-    t_mean += core::to_seconds(pts[i].t_ns - image.t_ns);
-    p_mean += Eigen::Vector3d(pts[i].x, pts[i].y, pts[i].z);
-  }
-  const auto n = static_cast<double>(members.size());
-  t_mean /= n;
-  p_mean /= n;
-  double stt = 0.0;
-  Eigen::Vector3d spt = Eigen::Vector3d::Zero();
-  for (std::uint32_t i : members) {
-    const double dt = core::to_seconds(pts[i].t_ns - image.t_ns) - t_mean;
-    stt += dt * dt;
-    spt += dt * (Eigen::Vector3d(pts[i].x, pts[i].y, pts[i].z) - p_mean);
-  }
+  const LinearMotionFit fit = fit_linear_motion(members.size(), [&](std::size_t k, double& t) {
+    const core::Point& p = pts[members[k]];
+    t = core::to_seconds(p.t_ns - image.t_ns);
+    return Eigen::Vector3d(p.x, p.y, p.z);
+  });
   constexpr double kMinTimeSpread = 0.02;  // s (1 sigma): shorter spans give no usable velocity
   constexpr double kMaxSpeed = 30.0;       // m/s: a faster fit is noise, not a UAV
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  if (members.size() >= 10 && stt / n >= kMinTimeSpread * kMinTimeSpread) v = spt / stt;
+  if (members.size() >= 10 && fit.time_variance >= kMinTimeSpread * kMinTimeSpread) v = fit.v;
   if (v.norm() > kMaxSpeed) v = Eigen::Vector3d::Zero();
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
   for (std::uint32_t i : members) {
@@ -154,7 +143,7 @@ std::optional<Detection> detection_from_cluster(const RangeImage& image,
   Detection d;
   d.box = box;
   d.score = box.score;
-  d.position = p_mean - v * t_mean;  // the fit at the image's time (dt = 0)
+  d.position = fit.p_mean - v * fit.t_mean;  // the fit at the image's time (dt = 0)
   d.velocity = v;
   d.extent = extent;
   d.cluster_points = static_cast<int>(members.size());

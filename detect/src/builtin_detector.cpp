@@ -22,6 +22,19 @@ std::int64_t cell_of(double v, double inv) {
   return static_cast<std::int64_t>(std::floor(v * inv));
 }
 
+// The bounding box of the pixels of n points (position(k): the k-th); empty when none projects.
+template <typename Position>
+cv::Rect pixel_box(const RangeImage& image, std::size_t n, Position position) {
+  int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3f p = position(k);
+    int u = 0, v = 0;
+    if (!image.project(p.x(), p.y(), p.z(), u, v)) continue;
+    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+  }
+  return u1 >= u0 ? cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1) : cv::Rect();
+}
+
 // A track of sparse points as a detection at the image's time; its box: the pixels of its points.
 Detection sparse_detection(const RangeImage& image, const SparseTrack& tr,
                            std::span<const TimedPoint> pts, int min_points) {
@@ -31,14 +44,9 @@ Detection sparse_detection(const RangeImage& image, const SparseTrack& tr,
   d.extent = tr.extent;
   d.cluster_points = static_cast<int>(tr.members.size());
   d.range_m = tr.position.norm();
-  int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
-  for (std::uint32_t i : tr.members) {
-    const Eigen::Vector3f p = pts[i].p.cast<float>();
-    int u = 0, v = 0;
-    if (!image.project(p.x(), p.y(), p.z(), u, v)) continue;
-    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
-  }
-  if (u1 >= u0) d.box.rect = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  d.box.rect = pixel_box(image, tr.members.size(), [&](std::size_t k) {
+    return Eigen::Vector3f(pts[tr.members[k]].p.cast<float>());
+  });
   d.box.score = d.score = static_cast<float>(
       std::min(1.0, static_cast<double>(tr.members.size()) / (2.0 * min_points)));
   return d;
@@ -177,15 +185,11 @@ bool BuiltinDetector::ground_at(const Eigen::Vector3d& p, double& ground) const 
 
 Box BuiltinDetector::box_of(const RangeImage& image, std::span<const std::uint32_t> members) const {
   const auto all = image.points();
-  // The box: the pixels of the members.
-  int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
-  for (std::uint32_t i : members) {
-    int u = 0, v = 0;
-    if (!image.project(all[i].x, all[i].y, all[i].z, u, v)) continue;
-    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
-  }
-  Box box;
-  if (u1 >= u0) box.rect = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  Box box;  // the pixels of the members
+  box.rect = pixel_box(image, members.size(), [&](std::size_t k) {
+    const core::Point& p = all[members[k]];
+    return Eigen::Vector3f(p.x, p.y, p.z);
+  });
   box.score = static_cast<float>(
       std::min(1.0, static_cast<double>(members.size()) / (2.0 * c_.cluster.min_points)));
   return box;

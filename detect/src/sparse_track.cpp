@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "linear_motion_fit.hpp"
+
 namespace uavtrack::detect {
 
 namespace {
@@ -24,22 +26,13 @@ struct Line {
 
 // Least squares of position against time.
 Line fit(std::span<const TimedPoint> pts, std::span<const std::uint32_t> members) {
-  double t_mean = 0.0;
-  Eigen::Vector3d p_mean = Eigen::Vector3d::Zero();
-  for (std::uint32_t i : members) t_mean += pts[i].t_s, p_mean += pts[i].p;
-  const auto n = static_cast<double>(members.size());
-  t_mean /= n;
-  p_mean /= n;
-  double stt = 0.0;
-  Eigen::Vector3d spt = Eigen::Vector3d::Zero();
-  for (std::uint32_t i : members) {
-    const double dt = pts[i].t_s - t_mean;
-    stt += dt * dt;
-    spt += dt * (pts[i].p - p_mean);
-  }
+  const LinearMotionFit f = fit_linear_motion(members.size(), [&](std::size_t k, double& t) {
+    t = pts[members[k]].t_s;
+    return pts[members[k]].p;
+  });
   Line l;
-  l.v = stt > 0.0 ? Eigen::Vector3d(spt / stt) : Eigen::Vector3d::Zero();
-  l.p0 = p_mean - l.v * t_mean;
+  l.v = f.v;
+  l.p0 = f.p_mean - f.v * f.t_mean;
   return l;
 }
 
