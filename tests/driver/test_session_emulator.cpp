@@ -268,6 +268,8 @@ TEST_CASE("session reconnects by itself after the emulator is silent for 3 s",
 TEST_CASE("session resumes without a handshake when the device kept it", "[driver][integration]") {
   Rig rig;
   rig.start_streaming();
+  // A gap is measured from the last packet before it: the session must have seen some.
+  REQUIRE(wait_until([&rig] { return rig.recorder.packet_count() >= 10; }, 2s));
   rig.emulator.silence(600ms);  // shorter than the emulator's host timeout
   REQUIRE(wait_until([&rig] { return rig.session.state() == SessionState::lost; }, 1s));
   REQUIRE(wait_until([&rig] { return rig.recorder.count(Kind::reconnected) == 1; }, 3s));
