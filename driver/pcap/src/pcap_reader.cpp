@@ -66,23 +66,21 @@ PcapReader::Next PcapReader::next(PcapRecord& r) {
   pcap_pkthdr* header = nullptr;
   const u_char* data = nullptr;
   const std::int64_t before = classic_ ? offset_ : -1;
+  const auto stop = [&](const std::string& reason) {
+    error_ = path_ + ": record " + std::to_string(records_ + 1) + " at byte offset " +
+             std::to_string(before >= 0 ? before : offset()) + ": " + reason;
+    return Next::error;
+  };
   const int rc = pcap_next_ex(handle_->pcap, &header, &data);
   if (rc == PCAP_ERROR_BREAK) return Next::end;
-  if (rc != 1) {
-    error_ = path_ + ": record " + std::to_string(records_ + 1) + " at byte offset " +
-             std::to_string(before >= 0 ? before : offset()) + ": " + pcap_geterr(handle_->pcap);
-    return Next::error;
-  }
+  if (rc != 1) return stop(pcap_geterr(handle_->pcap));
   // ns: opened with nano precision. A pcapng interface may declare any time resolution, so a
-  // corrupt one can put the time beyond what int64 nanoseconds hold (year 2262).
+  // corrupt one can put the time beyond what int64 nanoseconds hold (1678 to 2262).
   std::int64_t t_ns = 0;
   if (__builtin_mul_overflow(static_cast<std::int64_t>(header->ts.tv_sec), 1'000'000'000, &t_ns) ||
-      __builtin_add_overflow(t_ns, static_cast<std::int64_t>(header->ts.tv_usec), &t_ns)) {
-    error_ = path_ + ": record " + std::to_string(records_ + 1) + " at byte offset " +
-             std::to_string(before >= 0 ? before : offset()) + ": capture time " +
-             std::to_string(header->ts.tv_sec) + " s is out of range (after the year 2262)";
-    return Next::error;
-  }
+      __builtin_add_overflow(t_ns, static_cast<std::int64_t>(header->ts.tv_usec), &t_ns))
+    return stop("capture time " + std::to_string(header->ts.tv_sec) +
+                " s since 1970 is out of range (int64 nanoseconds hold 1678 to 2262)");
   ++records_;
   offset_ += 16 + static_cast<std::int64_t>(header->caplen);
   r.index = records_;
