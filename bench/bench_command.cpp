@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "bag_replay_bench.hpp"
 #include "detect_bench.hpp"
 #include "pipeline_bench.hpp"
 #include "replay_bench.hpp"
@@ -58,7 +59,7 @@ void add_replay(CLI::App& bench) {
   c->callback([a] {
     const ReplayBenchResult r = run_replay_bench(a->options);
     if (!r.error.empty()) {
-      std::fprintf(stderr, "uavtrack bench replay: %s\n", r.error.c_str());
+      std::fprintf(stderr, "uavtrack-bench replay: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
     if (a->json) {
@@ -69,6 +70,50 @@ void add_replay(CLI::App& bench) {
                 r.capture_seconds, r.capture_mb, static_cast<unsigned long long>(r.packets),
                 r.wall_seconds, r.realtime_factor);
     std::printf("peak RSS %.1f MB\n", r.peak_rss_mb);
+  });
+}
+
+void add_bag(CLI::App& bench) {
+  struct Args {
+    BagReplayBenchOptions options;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* c = bench.add_subcommand(
+      "bag",
+      "The same capture replayed as pcap and as a bag of CustomMsg: speed, state "
+      "difference, the bag replay's peak memory");
+  c->add_option("--seconds", a->options.seconds, "Length of the synthetic capture")
+      ->check(CLI::Range(1.0, 3600.0))
+      ->capture_default_str();
+  c->add_option("--message-hz", a->options.message_hz, "CustomMsg messages per second")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  c->add_option("--compression", a->options.compression, "Chunks: none, bz2 or lz4")
+      ->capture_default_str();
+  c->add_flag("--json", a->json, "One JSON object on stdout");
+  c->callback([a] {
+    const BagReplayBenchResult r = run_bag_replay_bench(a->options);
+    if (!r.error.empty()) {
+      std::fprintf(stderr, "uavtrack-bench bag: %s\n", r.error.c_str());
+      throw CLI::RuntimeError(2);
+    }
+    if (a->json) {
+      std::printf("%s\n", to_json(r).c_str());
+      return;
+    }
+    std::printf("%.1f s of capture: pcap %.0f MB, bag %.0f MB (%llu CustomMsg, %llu points)\n",
+                r.capture_seconds, r.pcap_mb, r.bag_mb, static_cast<unsigned long long>(r.messages),
+                static_cast<unsigned long long>(r.points));
+    std::printf("replay: pcap %.0fx real time, bag %.0fx real time (target >= 200x)\n",
+                r.pcap_realtime, r.bag_realtime);
+    std::printf(
+        "states: %llu from the pcap, %llu from the bag, %llu compared, largest "
+        "difference %.3f mm (target <= 1 mm)\n",
+        static_cast<unsigned long long>(r.states_pcap),
+        static_cast<unsigned long long>(r.states_bag),
+        static_cast<unsigned long long>(r.states_compared), 1000.0 * r.max_state_difference_m);
+    std::printf("bag replay peak RSS %.1f MB (target <= 64 MB)\n", r.bag_peak_rss_mb);
   });
 }
 
@@ -114,7 +159,7 @@ void add_pipeline(CLI::App& bench) {
   c->callback([a] {
     const PipelineBenchResult r = run_pipeline_bench(a->options);
     if (!r.error.empty()) {
-      std::fprintf(stderr, "uavtrack bench pipeline: %s\n", r.error.c_str());
+      std::fprintf(stderr, "uavtrack-bench pipeline: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
     std::printf("%s%s", a->json ? to_json(r).c_str() : to_text(r).c_str(), a->json ? "\n" : "");
@@ -122,14 +167,13 @@ void add_pipeline(CLI::App& bench) {
 }
 }  // namespace
 
-void add_bench_command(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print figures");
-  bench->require_subcommand(1);
-  add_tracker(*bench);
-  add_replay(*bench);
-  add_decode(*bench);
-  add_pipeline(*bench);
-  detect_cli::add_detect_bench(*bench);
+void add_bench_commands(CLI::App& app) {
+  add_tracker(app);
+  add_replay(app);
+  add_bag(app);
+  add_decode(app);
+  add_pipeline(app);
+  detect_cli::add_detect_bench(app);
 }
 
 }  // namespace uavtrack::bench

@@ -1,5 +1,5 @@
 #pragma once
-// `uavtrack bench pipeline`: the daemon's live path end to end. An emulated Horizon (a forked
+// `uavtrack-bench pipeline`: the daemon's live path end to end. An emulated Horizon (a forked
 // child process, so that its CPU is not counted) streams a moving target over loopback UDP into
 // DeviceSession + LiveIngest + TrackingPipeline + the LCM state publisher, as `uavtrack run`
 // wires them. Measured: latency from the datagram that completed a scan to its LCM state, CPU and

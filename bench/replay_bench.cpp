@@ -20,6 +20,17 @@ double peak_rss_mb() {
 }
 }  // namespace
 
+std::string write_bench_capture(const std::string& path, double seconds) {
+  capture::SyntheticCaptureSpec spec;
+  spec.stream.background_points = 2000;
+  for (double a = 0.0; a < 6.28; a += 0.8)
+    spec.stream.clutter.emplace_back(9.0 + 5.7 * std::cos(a), 5.7 * std::sin(a), 1.5);
+  spec.trajectory = synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0);
+  spec.seconds = seconds;
+  const auto w = capture::write_synthetic_capture(spec, path, path + ".gt.tum");
+  return w.ok ? std::string{} : w.error;
+}
+
 ReplayBenchResult run_replay_bench(const ReplayBenchOptions& o) {
   ReplayBenchResult r;
   std::string path = o.capture;
@@ -27,15 +38,9 @@ ReplayBenchResult run_replay_bench(const ReplayBenchOptions& o) {
   if (path.empty()) {
     temp = std::filesystem::temp_directory_path() /
            ("uavtrack-bench-replay-" + std::to_string(::getpid()) + ".pcap");
-    capture::SyntheticCaptureSpec spec;
-    spec.stream.background_points = 2000;
-    for (double a = 0.0; a < 6.28; a += 0.8)
-      spec.stream.clutter.emplace_back(9.0 + 5.7 * std::cos(a), 5.7 * std::sin(a), 1.5);
-    spec.trajectory = synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0);
-    spec.seconds = o.seconds;
-    const auto w = capture::write_synthetic_capture(spec, temp.string(), temp.string() + ".gt.tum");
-    if (!w.ok) {
-      r.error = w.error;
+    const std::string error = write_bench_capture(temp.string(), o.seconds);
+    if (!error.empty()) {
+      r.error = error;
       return r;
     }
     path = temp.string();

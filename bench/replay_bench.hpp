@@ -1,5 +1,5 @@
 #pragma once
-// `uavtrack bench replay`: how much faster than real time a capture replays at --speed max, and
+// `uavtrack-bench replay`: how much faster than real time a capture replays at --speed max, and
 // the peak memory while doing it.
 
 #include <cstdint>
@@ -25,6 +25,9 @@ struct ReplayBenchResult {
 };
 
 ReplayBenchResult run_replay_bench(const ReplayBenchOptions& options);
+// The benchmark's synthetic capture (a 5 m/s circle among clutter, start 14,0,1.5) and its truth
+// at path + ".gt.tum"; "" or the error.
+std::string write_bench_capture(const std::string& path, double seconds);
 std::string to_json(const ReplayBenchResult& r);
 
 }  // namespace uavtrack::bench

@@ -7,15 +7,21 @@
 device:
   # Connect only to the device with this broadcast code (up to 15 letters and digits, printed on
   # the device); "": the first device heard. After the first connection the daemon stays with it.
+  # On a vehicle, pin both this and device_ip: then no other sender can take the session.
   broadcast_code: ""
-  # Connect only to a device at this IPv4 address; "": any address.
+  # Connect only to a device at this IPv4 address; "": any address. Once connected, the daemon
+  # takes commands' answers and data only from the device's address and ports, and ignores (and
+  # counts) broadcasts with its code from elsewhere unless the device has gone silent.
   device_ip: ""
   # Host address announced to the device; "": the local address the host uses towards it.
   host_ip: ""
-  # Where the device's broadcasts are received: address and UDP port (0-65535).
+  # Where the device's broadcasts are received: address and UDP port (0-65535). 0.0.0.0 listens
+  # on every interface. Linux hands a broadcast only to a socket bound to 0.0.0.0 or to the
+  # broadcast address itself (e.g. 192.168.1.255), not to one bound to the interface's address.
   broadcast_bind: 0.0.0.0
   broadcast_port: 55000
-  # Address of the command and data sockets.
+  # Address of the command and data sockets; 0.0.0.0: every interface. On a vehicle, the
+  # address of the interface the LiDAR is on.
   host_bind: 0.0.0.0
   # UDP port of the command socket (0: any free port, announced to the device).
   cmd_port: 55501
@@ -46,8 +52,11 @@ pipeline:
 # The dual tracker: an adaptive sparse tracker (AST) and an adaptive dense tracker (ADT) over the
 # same scan window, fused.
 tracker:
-  # Motion model: ekf_ctrv (constant turn rate and velocity, 3D) or kf_cv (constant velocity).
-  model: ekf_ctrv
+  # Motion model: imm (interacting multiple models: straight, turning and manoeuvring modes of
+  # constant turn rate and velocity with the velocity in Cartesian form, each an EKF; see imm
+  # below), ekf_ctrv (the paper's EKF: constant turn rate and velocity in speed and heading, 3D) or
+  # kf_cv (constant velocity).
+  model: imm
   # Estimators that run: both, ast_only or adt_only.
   estimators: both
   # Fusion of the two estimates: ici (inverse covariance intersection), mean or weighted.
@@ -78,8 +87,65 @@ tracker:
   min_points: 2
   # Probability of the chi-square (3 dof) gate on each measurement [0.5, 1).
   gate_probability: 0.9999
-  # No measurement for this long: the track is lost, s [0, 3600].
+  # No measurement for this long: the track is lost, s [0, 3600] ...
   lost_after_s: 1.0
+  # ... with lifecycle expected_points, longer for a far UAV: until lost_after_points returns
+  # [0.1, 1000000] were expected at its range since its last measurement (Eq. 5 with
+  # window_policy.points_at_4m: 20 points are 0.2 s at 4 m, 2 s at 35 m), up to
+  # max_lost_after_s, s [lost_after_s, 3600]. fixed: lost_after_s at any range.
+  lifecycle: expected_points
+  lost_after_points: 20.0
+  max_lost_after_s: 5.0
+  # How a tracker makes its measurement of the points it gathered: uav_mode (the weighted mean of
+  # the UAV-sized group nearest the prediction: a kernel of half window_policy.uav_size_m plus
+  # mode_margin_m, m [0, 5], moved to the nearest mode of the points) or sphere_mean (the mean of
+  # every point in the search sphere, as in the paper).
+  association: uav_mode
+  mode_margin_m: 0.05
+  # The static scene (scene below) and the ground under the track keep their points out of the
+  # search: true or false. Points up to ground_margin_m (m [0, 5]) above the ground are ground.
+  static_mask: true
+  ground_margin_m: 0.15
+  # Points this close to the track are not learnt into the static scene (a hovering UAV would
+  # become background), m [0, 10]; 0: window_policy.uav_size_m.
+  exclusion_radius_m: 0.0
+  # A track that has settled on the background ends (and detection may start again): for
+  # background_end_s (s [0, 3600]; 0: never) most (background_share [0, 1]) of its chosen points
+  # lie where the static scene saw points in many time bins, or its centre is within
+  # ground_margin_m of the ground.
+  background_end_s: 0.3
+  background_share: 0.8
+  # Body-centre correction: the LiDAR sees the near side of the UAV, so the mean of its points
+  # lies short of the body centre along the line of sight. The measurement is moved by
+  # body_offset_m along the line of sight (m [-1, 1]; ~: body_offset_fraction [-1, 1] of
+  # window_policy.uav_size_m) and by body_offset_vertical_m upwards (m [-1, 1]).
+  # `uavtrack calibrate CAPTURE --truth GT.tum` fits both from a capture with ground truth.
+  body_offset_m: ~
+  body_offset_fraction: 0.1
+  body_offset_vertical_m: 0.0
+  # The static scene, learnt online and shared with the detector: voxels of voxel_m (m [0.05, 5])
+  # counted once per bin_s (s [0.001, 10]) in which they hold points, forgetting with the time
+  # constant memory_s (s [bin_s, 100000]); a voxel occupied in at least static_fraction (0.01, 1]
+  # of the bins is static. It answers after ready_s (s [0, 10000]) of learning. The ground: the
+  # lowest surface seen again and again in cells of ground_cell_m (m [0.1, 20]), looked up within
+  # ground_search_m (m [0, 50]).
+  scene:
+    voxel_m: 0.25
+    bin_s: 0.1
+    memory_s: 10.0
+    static_fraction: 0.3
+    ready_s: 0.5
+    ground_cell_m: 1.0
+    ground_search_m: 1.5
+  # model imm: the mean time in each mode before it switches to another (s [0.01, 10000]), the
+  # white acceleration of the manoeuvring mode (m^2/s^3 [0, 100000]; the other modes use
+  # process_noise) and the turn rate the straight mode still allows (rad/s [0.000001, 10]).
+  imm:
+    straight_s: 2.0
+    turning_s: 1.0
+    manoeuvring_s: 0.5
+    manoeuvre_accel: 20.0
+    straight_turn_sigma: 0.02
   # Voxel size of each scan's index, m [0.05, 10].
   cell_size_m: 0.5
   # EKF: scans on the constant-velocity filter before CTRV takes over [0, 10000].
@@ -118,8 +184,9 @@ tracker:
     yaw_rate_radps: 1.0    # rad/s [0.0001, 100]
   # Adaptation of the window lengths to distance and speed.
   window_policy:
-    # Points on the UAV in one scan at 4 m [0.01, 1000000].
-    points_at_4m: 40.0
+    # Points on the UAV in one scan at 4 m [0.01, 1000000]: 7.5 for a 0.45 m quadrotor seen by the
+    # Horizon (scale it with the UAV's cross-section).
+    points_at_4m: 7.5
     # The longest window must still hold this many points at the largest distance [1, 10000].
     min_points: 4.0
     # Largest dimension of the UAV, m [0.05, 5].
@@ -128,6 +195,9 @@ tracker:
     max_blur_fraction: 0.5
     # Shorten the window for a fast UAV: true or false (false: distance only).
     speed_term: true
+    # ... but never below the scans expected to hold min_points returns at the UAV's range (Eq. 5):
+    # true or false (false: the speed term alone).
+    hold_min_points: true
 
 # How a track starts, and the bounds of commands.
 track:
@@ -146,8 +216,8 @@ track:
   reacquire: true
 
 # Automatic initialisation (track.init_mode detect): range images of integrated scans and the
-# built-in detector (a background model of the static scene learnt over the first images, then
-# foreground clusters in 3D checked against the UAV's size and height above the ground).
+# built-in detector (foreground clusters in 3D, checked against the UAV's size, its height above
+# the ground and the static scene the tracker learns, tracker.scene).
 detect:
   # Scans integrated into one range image [1, 1000] (the paper: 30) ...
   integrate_scans: 30
@@ -181,12 +251,12 @@ detect:
     max_height_m: 0.6
     min_clearance_m: 0.3
   builtin:
-    # Voxel size of the background model, m [0.05, 5].
-    voxel_m: 0.25
-    # Images learnt into the background model, then frozen [1, 100000] (every_scans apart).
-    learn_images: 30
-    # A voxel holding points in at least this share of the learnt images is background (0, 1].
-    static_fraction: 0.3
+    # Groups made mostly of static background (tracker.scene, the static scene the tracker learns
+    # online) are dropped once the scene has learnt for this long, s [0, 10000].
+    background_after_s: 3.0
+    # ... and the points of static voxels are left out before the image's points are grouped, so
+    # that a UAV beside a wall or a pole is a group of its own: true or false.
+    subtract_static: true
     # Consecutive images that must show the same candidate before a track starts [1, 100].
     confirm_images: 2
     # A cluster whose connected voxels (0.2 m, 26 neighbours) reach higher than this is part of a
@@ -239,9 +309,12 @@ detect:
     confidence: 0.8
     iou: 0.8
 
-# LCM: where the state, status and commands go.
+# LCM: where the state, status and commands go. LCM has no authentication: any process that
+# reaches the multicast group can read the state and send commands.
 lcm:
-  # LCM URL. ttl=0 keeps the multicast on this host; ttl=1 reaches the local network.
+  # LCM URL: udpm://GROUP:PORT?ttl=N (group in 224.0.0.0/4, port 1-65535, ttl 0-255), memq://,
+  # file://PATH or tcpq://HOST:PORT. ttl=0 keeps the multicast on this host (the daemon still
+  # receives commands from the network); ttl=1 reaches the local network.
   url: udpm://239.255.76.67:7667?ttl=0
   # Channels (1 to 63 of A-Z a-z 0-9 _ - . /, all different).
   state_channel: UAVTRACK_STATE      # uavtrack.track_state_t, every scan
@@ -249,6 +322,10 @@ lcm:
   command_channel: UAVTRACK_CMD      # uavtrack.track_command_t, received
   # Period of the status report, s [0.1, 60].
   status_period_s: 1.0
+  # Listen to commands on command_channel: true or false. false on a vehicle where the
+  # configuration alone starts tracks (track.init_mode position or detect): nobody on the network
+  # can then start, reset or switch the track.
+  accept_commands: true
 
 log:
   # trace, debug, info, warn, error, critical or off (--log-level overrides it).

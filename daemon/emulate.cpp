@@ -10,6 +10,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "driver_commands.hpp"
 #include "uavtrack/driver/emulator/capture_packet_feed.hpp"
@@ -51,6 +52,22 @@ std::shared_ptr<driver::emulator::PacketFeed> suite_feed(const EmulateArgs& args
   std::fprintf(stderr, "streaming simulated track %s (%.1f s%s)\n", track->name.c_str(),
                track->duration_s, args.loop ? ", looping" : "");
   return std::make_shared<driver::emulator::PointPacketFeed>(std::move(points));
+}
+
+// What was sent and what the faults did to it, one line.
+std::string counts_text(const driver::emulator::EmulatorSnapshot& s) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "point packets %llu, lost %llu, reordered %llu, duplicated %llu, corrupted %llu, "
+                "skipped %llu, imu %llu",
+                static_cast<unsigned long long>(s.stats.point_packets),
+                static_cast<unsigned long long>(s.faults.dropped),
+                static_cast<unsigned long long>(s.faults.reordered),
+                static_cast<unsigned long long>(s.faults.duplicated),
+                static_cast<unsigned long long>(s.faults.corrupted),
+                static_cast<unsigned long long>(s.stats.skipped_packets),
+                static_cast<unsigned long long>(s.stats.imu_packets));
+  return text;
 }
 
 }  // namespace
@@ -190,23 +207,16 @@ int run_emulate(const EmulateArgs& args) {
           report();
           return;
         }
-        std::fprintf(stderr,
-                     "point packets %llu, imu %llu, lost %llu, reordered %llu, duplicated %llu, "
-                     "corrupted %llu%s%s\n",
-                     static_cast<unsigned long long>(s.stats.point_packets),
-                     static_cast<unsigned long long>(s.stats.imu_packets),
-                     static_cast<unsigned long long>(s.faults.dropped),
-                     static_cast<unsigned long long>(s.faults.reordered),
-                     static_cast<unsigned long long>(s.faults.duplicated),
-                     static_cast<unsigned long long>(s.faults.corrupted),
-                     s.silent ? ", silent" : "", s.rebooting ? ", rebooting" : "");
+        std::fprintf(stderr, "%s%s%s\n", counts_text(s).c_str(), s.silent ? ", silent" : "",
+                     s.rebooting ? ", rebooting" : "");
         report();
       });
     };
     report();
     io.run();
     emulator.stop();
-    std::fprintf(stderr, "emulator stopped\n");
+    // The faults as sent, for whoever checks what the host made of them.
+    std::fprintf(stderr, "emulator stopped: %s\n", counts_text(emulator.snapshot()).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "uavtrack emulate: %s\n", e.what());
     return 1;

@@ -45,7 +45,7 @@ target_include_directories(uavtrack_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(uavtrack_emulator PUBLIC uavtrack_driver uavtrack_pcap)
 uavtrack_warnings(uavtrack_emulator)
 
-# Micro-benchmarks of the codec, callable from the `uavtrack bench` command.
+# Micro-benchmarks of the codec, called by `uavtrack-bench`.
 add_library(uavtrack_driver_bench STATIC bench/src/decode_bench.cpp)
 target_include_directories(uavtrack_driver_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bench/include)
 target_link_libraries(uavtrack_driver_bench PUBLIC uavtrack_driver_codec)

@@ -11,6 +11,7 @@ packages=(
   catch2             # tests (v2.13)
   libnanoflann-dev   # bench: KD-tree of the reference implementation
   libpcap-dev        # replay and record of captures
+  libbz2-dev liblz4-dev  # recording: bz2 and lz4 chunks of ROS 1 bags (our own bag reader)
   tcpdump            # tests: captures written by the real tool
   wireshark-common   # tests: editcap converts captures to pcapng
   clang-14 libclang-rt-14-dev  # libFuzzer targets
@@ -27,6 +28,7 @@ packages=(
   gnuplot-nox        # eval: PNG plots of the estimates against ground truth
   libopencv-core-dev libopencv-imgproc-dev libopencv-dnn-dev libpng-dev  # detect: range images, YOLOv5 (ONNX), PNG
   python3-onnx python3-numpy  # tests: build the tiny ONNX graph of the YOLOv5 plumbing test
+  python3-rosbag python3-geometry-msgs python3-nav-msgs python3-sensor-msgs  # tests: bags from ROS's own writer, read back
 )
 
 missing=()

@@ -12,3 +12,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/uavtrack.service
         DESTINATION lib/systemd/system)
 install(FILES uavtrack.sysusers DESTINATION lib/sysusers.d RENAME uavtrack.conf)
 install(FILES uavtrack.tmpfiles DESTINATION lib/tmpfiles.d RENAME uavtrack.conf)
+# The drop-in that lets the LiDAR's network through the unit's IP address filter, to copy into
+# /etc/systemd/system/uavtrack.service.d/ (README.md, "On the vehicle").
+install(FILES lidar-network.conf DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -35,6 +35,7 @@ void ScanWindow::push(const ScanView& scan, const IndexRegion* region) {
     counters_.non_finite += non_finite;
     counters_.no_return += no_return;
     counters_.outside_region += total - kept - non_finite - no_return;
+    if (region->scene != nullptr && region->scene->ready()) kept = drop_static(kept, *region);
   }
   counters_.accepted += kept;
   newest_ = (newest_ + 1) % capacity();
@@ -47,6 +48,18 @@ void ScanWindow::push(const ScanView& scan, const IndexRegion* region) {
 void ScanWindow::clear() {
   size_ = 0;
   newest_ = -1;
+}
+
+std::size_t ScanWindow::drop_static(std::size_t kept, const IndexRegion& region) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < kept; ++i) {
+    const Point& p = staging_[i];
+    const bool fixed = p.z < region.below_z || region.scene->is_static({p.x, p.y, p.z});
+    staging_[out] = p;
+    out += fixed ? 0 : 1;
+  }
+  counters_.static_scene += kept - out;
+  return out;
 }
 
 const ScanWindow::Entry& ScanWindow::at_age(int age) const {

@@ -40,12 +40,20 @@ double speed_window(const WindowPolicyConfig& c, double speed_mps) {
   return c.max_blur_fraction * c.uav_size_m / (speed_mps * c.scan_period_s);
 }
 
+double scans_for_min_points(const WindowPolicyConfig& c, double distance_m) {
+  const double d = std::max(std::abs(distance_m), 1e-3);
+  return std::ceil(c.min_points / points_at_distance(c.points_at_4m, d));
+}
+
 int window_length(const WindowPolicyConfig& c, const WindowRange& r, double distance_m,
                   double speed_mps) {
-  double i = distance_window(r, std::isfinite(distance_m) ? std::abs(distance_m) : 0.0,
-                             max_distance(c, r));
-  if (c.speed_term && std::isfinite(speed_mps))
+  const double d = std::isfinite(distance_m) ? std::abs(distance_m) : 0.0;
+  const double by_distance = distance_window(r, d, max_distance(c, r));
+  double i = by_distance;
+  if (c.speed_term && std::isfinite(speed_mps)) {
     i = std::min(i, std::floor(speed_window(c, speed_mps)));
+    if (c.hold_min_points) i = std::max(i, std::min(by_distance, scans_for_min_points(c, d)));
+  }
   if (!std::isfinite(i)) i = r.max_scans;
   return std::clamp(static_cast<int>(std::lround(std::clamp(i, 0.0, 1e6))), r.min_scans,
                     r.max_scans);

@@ -1,5 +1,6 @@
 #include "daemon_config.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <sstream>
 #include <utility>
 
+#include "lcm_url.hpp"
 #include "uavtrack/driver/endpoint.hpp"
 
 namespace uavtrack::config {
@@ -69,11 +71,24 @@ namespace {
 
 using YAML::Node;
 
+// What yaml-cpp's exception says, in words: its recursion guard says only "bad file".
+std::string yaml_problem(const YAML::Exception& e) {
+  if (dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr)
+    return "nesting too deep for the YAML parser (no key here is more than 4 levels deep)";
+  return e.msg;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reading scalars of one form; false when the node is not of that form.
 
+// A number, finite: YAML's .nan and .inf are read as numbers, and no key takes them.
 bool read_double(const Node& n, double& out) {
-  return n.IsScalar() && YAML::convert<double>::decode(n, out);
+  return n.IsScalar() && YAML::convert<double>::decode(n, out) && std::isfinite(out);
+}
+
+bool non_finite(const Node& n) {
+  double v = 0.0;
+  return n.IsScalar() && YAML::convert<double>::decode(n, v) && !std::isfinite(v);
 }
 
 bool read_int(const Node& n, long long& out) {
@@ -104,9 +119,16 @@ bool read_vec3(const Node& n, Eigen::Vector3d& out) {
 }
 
 std::string shown(const Node& n) {
+  constexpr const char* kNonFinite = " (not a finite number)";
   if (!n.IsDefined() || n.IsNull()) return "nothing (null)";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+  if (n.IsScalar()) return "'" + n.Scalar() + "'" + (non_finite(n) ? kNonFinite : "");
+  if (n.IsSequence()) {
+    std::string out = "a list of " + std::to_string(n.size());
+    for (const auto& item : n) {
+      if (non_finite(item)) return out + " with '" + item.Scalar() + "'" + kNonFinite;
+    }
+    return out;
+  }
   return "a mapping";
 }
 
@@ -255,6 +277,25 @@ Field optional_vec3(std::string key, Get get, std::string unit) {
           }};
 }
 
+template <class Get>
+Field optional_number(std::string key, Get get, std::string unset) {
+  return {
+      std::move(key), "a number, or ~ (" + unset + ")",
+      [get](const Node& n, DaemonConfig& c) {
+        if (n.IsNull()) {
+          get(c).reset();
+          return true;
+        }
+        double v = 0.0;
+        if (!read_double(n, v)) return false;
+        get(c) = v;
+        return true;
+      },
+      [get](const DaemonConfig& c) { return get(c) ? Node(*get(c)) : Node(YAML::NodeType::Null); }};
+}
+
+constexpr const char* kLcmUrlForm = "an LCM URL such as udpm://239.255.76.67:7667?ttl=0";
+
 #define UT_FIELD(path) \
   [](auto& c) -> auto& { return c.path; }
 
@@ -306,9 +347,10 @@ std::vector<Field> make_schema() {
   f.push_back(integer("scan.max_gap_scans", UT_FIELD(scan.max_gap_scans), kIntMin, kIntMax));
   f.push_back(integer("pipeline.ring_blocks", UT_FIELD(ring_blocks), 0, kIntMax));
   // tracker
-  f.push_back(
-      choice<MotionModel>("tracker.model", UT_FIELD(tracker.model),
-                          {{"ekf_ctrv", MotionModel::ekf_ctrv}, {"kf_cv", MotionModel::kf_cv}}));
+  f.push_back(choice<MotionModel>("tracker.model", UT_FIELD(tracker.model),
+                                  {{"imm", MotionModel::imm},
+                                   {"ekf_ctrv", MotionModel::ekf_ctrv},
+                                   {"kf_cv", MotionModel::kf_cv}}));
   f.push_back(choice<Estimators>("tracker.estimators", UT_FIELD(tracker.estimators),
                                  {{"both", Estimators::both},
                                   {"ast_only", Estimators::ast_only},
@@ -336,6 +378,36 @@ std::vector<Field> make_schema() {
   f.push_back(integer("tracker.min_points", UT_FIELD(tracker.min_points), kIntMin, kIntMax));
   f.push_back(number("tracker.gate_probability", UT_FIELD(tracker.gate_probability)));
   f.push_back(number("tracker.lost_after_s", UT_FIELD(tracker.lost_after_s)));
+  f.push_back(choice<core::Lifecycle>(
+      "tracker.lifecycle", UT_FIELD(tracker.lifecycle),
+      {{"expected_points", core::Lifecycle::expected_points}, {"fixed", core::Lifecycle::fixed}}));
+  f.push_back(number("tracker.lost_after_points", UT_FIELD(tracker.lost_after_points)));
+  f.push_back(number("tracker.max_lost_after_s", UT_FIELD(tracker.max_lost_after_s)));
+  f.push_back(choice<core::Association>("tracker.association", UT_FIELD(tracker.association),
+                                        {{"uav_mode", core::Association::uav_mode},
+                                         {"sphere_mean", core::Association::sphere_mean}}));
+  f.push_back(number("tracker.mode_margin_m", UT_FIELD(tracker.mode_margin_m)));
+  f.push_back(boolean("tracker.static_mask", UT_FIELD(tracker.static_mask)));
+  f.push_back(number("tracker.ground_margin_m", UT_FIELD(tracker.ground_margin_m)));
+  f.push_back(number("tracker.exclusion_radius_m", UT_FIELD(tracker.exclusion_radius_m)));
+  f.push_back(number("tracker.background_end_s", UT_FIELD(tracker.background_end_s)));
+  f.push_back(number("tracker.background_share", UT_FIELD(tracker.background_share)));
+  f.push_back(optional_number("tracker.body_offset_m", UT_FIELD(tracker.body_offset_m),
+                              "body_offset_fraction of window_policy.uav_size_m"));
+  f.push_back(number("tracker.body_offset_fraction", UT_FIELD(tracker.body_offset_fraction)));
+  f.push_back(number("tracker.body_offset_vertical_m", UT_FIELD(tracker.body_offset_vertical_m)));
+  f.push_back(number("tracker.imm.straight_s", UT_FIELD(tracker.imm.straight_s)));
+  f.push_back(number("tracker.imm.turning_s", UT_FIELD(tracker.imm.turning_s)));
+  f.push_back(number("tracker.imm.manoeuvring_s", UT_FIELD(tracker.imm.manoeuvring_s)));
+  f.push_back(number("tracker.imm.manoeuvre_accel", UT_FIELD(tracker.imm.manoeuvre_accel)));
+  f.push_back(number("tracker.imm.straight_turn_sigma", UT_FIELD(tracker.imm.straight_turn_sigma)));
+  f.push_back(number("tracker.scene.voxel_m", UT_FIELD(tracker.scene.voxel_m)));
+  f.push_back(number("tracker.scene.bin_s", UT_FIELD(tracker.scene.bin_s)));
+  f.push_back(number("tracker.scene.memory_s", UT_FIELD(tracker.scene.memory_s)));
+  f.push_back(number("tracker.scene.static_fraction", UT_FIELD(tracker.scene.static_fraction)));
+  f.push_back(number("tracker.scene.ready_s", UT_FIELD(tracker.scene.ready_s)));
+  f.push_back(number("tracker.scene.ground_cell_m", UT_FIELD(tracker.scene.ground_cell_m)));
+  f.push_back(number("tracker.scene.ground_search_m", UT_FIELD(tracker.scene.ground_search_m)));
   f.push_back(number("tracker.cell_size_m", UT_FIELD(tracker.cell_size_m)));
   f.push_back(
       integer("tracker.bootstrap_scans", UT_FIELD(tracker.bootstrap_scans), kIntMin, kIntMax));
@@ -368,6 +440,8 @@ std::vector<Field> make_schema() {
                      UT_FIELD(tracker.window_policy.max_blur_fraction)));
   f.push_back(
       boolean("tracker.window_policy.speed_term", UT_FIELD(tracker.window_policy.speed_term)));
+  f.push_back(boolean("tracker.window_policy.hold_min_points",
+                      UT_FIELD(tracker.window_policy.hold_min_points)));
   // track
   f.push_back(choice<InitMode>("track.init_mode", UT_FIELD(track.init_mode),
                                {{"command", InitMode::command},
@@ -397,11 +471,9 @@ std::vector<Field> make_schema() {
   f.push_back(number("detect.uav.max_size_m", UT_FIELD(detect.builtin.uav.max_size_m)));
   f.push_back(number("detect.uav.max_height_m", UT_FIELD(detect.builtin.uav.max_height_m)));
   f.push_back(number("detect.uav.min_clearance_m", UT_FIELD(detect.builtin.min_clearance_m)));
-  f.push_back(number("detect.builtin.voxel_m", UT_FIELD(detect.builtin.background.voxel_m)));
-  f.push_back(integer("detect.builtin.learn_images",
-                      UT_FIELD(detect.builtin.background.learn_images), 1, 100000));
-  f.push_back(number("detect.builtin.static_fraction",
-                     UT_FIELD(detect.builtin.background.static_fraction)));
+  f.push_back(
+      number("detect.builtin.background_after_s", UT_FIELD(detect.builtin.background_after_s)));
+  f.push_back(boolean("detect.builtin.subtract_static", UT_FIELD(detect.builtin.subtract_static)));
   f.push_back(
       integer("detect.builtin.confirm_images", UT_FIELD(detect.builtin.confirm_images), 1, 100));
   f.push_back(
@@ -440,9 +512,9 @@ std::vector<Field> make_schema() {
     });
   };
   const std::string channel_form = "a channel name (1 to 63 of A-Z a-z 0-9 _ - . /)";
-  f.push_back(text("lcm.url", UT_FIELD(lcm.url),
-                   "an LCM URL such as udpm://239.255.76.67:7667?ttl=0", false,
-                   [](const std::string& s) { return s.find("://") != std::string::npos; }));
+  // The URL's form is checked in validate() by parse_lcm_url, which says what is wrong.
+  f.push_back(text("lcm.url", UT_FIELD(lcm.url), kLcmUrlForm));
+  f.push_back(boolean("lcm.accept_commands", UT_FIELD(lcm.accept_commands)));
   f.push_back(
       text("lcm.state_channel", UT_FIELD(lcm.state_channel), channel_form, false, channel_ok));
   f.push_back(
@@ -598,7 +670,8 @@ struct Reader {
     try {
       value = YAML::Load(text.substr(eq + 1));
     } catch (const YAML::Exception& e) {
-      error({source, 0, 0}, key, "a YAML value (a number, a word, [x, y, z] or ~)", e.msg);
+      error({source, 0, 0}, key, "a YAML value (a number, a word, [x, y, z] or ~)",
+            yaml_problem(e));
       return;
     }
     read_entry(key, Node(key), value, source, false);
@@ -704,7 +777,7 @@ core::ConfigErrors validate(const DaemonConfig& c) {
     } else if (p == "min_clearance_m") {
       err.parameter = "detect.uav." + p;
     } else {
-      err.parameter = "detect.builtin." + (p.rfind("background.", 0) == 0 ? p.substr(11) : p);
+      err.parameter = "detect.builtin." + p;
     }
     e.push_back(err);
   }
@@ -746,6 +819,8 @@ core::ConfigErrors validate(const DaemonConfig& c) {
   check_vec("track.start_velocity", t.start_velocity, t.max_abs_velocity_mps);
 
   const auto& l = c.lcm;
+  if (const LcmUrlParse url = parse_lcm_url(l.url); !url.url)
+    e.push_back({"lcm.url", kLcmUrlForm, "'" + l.url + "' (" + url.error + ")"});
   core::check_range(e, "lcm.status_period_s", l.status_period_s, 0.1, 60.0);
   check_text(e, "lcm.status_channel", l.status_channel, "a channel other than lcm.state_channel",
              l.status_channel != l.state_channel);
@@ -763,7 +838,7 @@ LoadResult parse_config(const std::string& yaml_text, const std::string& source,
   } catch (const YAML::Exception& ex) {
     const int line = ex.mark.line >= 0 ? ex.mark.line + 1 : 0;
     const int col = ex.mark.column >= 0 ? ex.mark.column + 1 : 0;
-    r.error({source, line, col}, "", "valid YAML", ex.msg);
+    r.error({source, line, col}, "", "valid YAML", yaml_problem(ex));
     return finish(r, source);
   }
   for (const auto& o : overrides) r.apply_override(o);
@@ -771,16 +846,22 @@ LoadResult parse_config(const std::string& yaml_text, const std::string& source,
 }
 
 LoadResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  const auto refused = [&path](const std::string& got) {
+    LoadResult out;
+    out.errors.push_back({{path, 0, 0}, "", "a readable YAML file", got});
+    return out;
+  };
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
-    LoadResult out;
-    out.errors.push_back(
-        {{path, 0, 0},
-         "",
-         "a readable YAML file",
-         std::string("a file that cannot be opened (") + std::strerror(err) + ")"});
-    return out;
+    return refused(std::string("a file that cannot be opened (") + std::strerror(err) + ")");
+  }
+  // A directory opens and reads as nothing, which would be every default.
+  std::error_code ec;
+  const auto type = std::filesystem::status(path, ec).type();
+  if (type != std::filesystem::file_type::regular) {
+    return refused(type == std::filesystem::file_type::directory ? "a directory"
+                                                                 : "not a regular file");
   }
   std::ostringstream text;
   text << in.rdbuf();

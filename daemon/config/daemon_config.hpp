@@ -69,6 +69,9 @@ struct LcmSettings {
   std::string status_channel = "UAVTRACK_STATUS";
   std::string command_channel = "UAVTRACK_CMD";
   double status_period_s = 1.0;
+  // false: no command is listened to (on a vehicle where the configuration alone starts tracks;
+  // LCM has no authentication).
+  bool accept_commands = true;
 };
 
 struct DaemonConfig {

@@ -1,4 +1,4 @@
-# `uavtrack detect` and `uavtrack bench detect`: the detector on captures, PNG range images, the
+# `uavtrack detect` and `uavtrack-bench detect`: the detector on captures, PNG range images, the
 # detection figures on the simulator's suite.
 add_library(uavtrack_detect_command STATIC
   capture_scans.cpp

@@ -1,6 +1,6 @@
 #pragma once
-// A capture's point packets as scans, the way the tracker thread cuts them (decode, assemble by
-// sensor time), for offline tools.
+// A recording's points (any kind) as scans, the way the tracker thread cuts them (decode, assemble
+// by sensor time), for offline tools.
 
 #include <functional>
 #include <string>
@@ -10,8 +10,9 @@
 
 namespace uavtrack::detect_cli {
 
-// Calls on_scan for every scan; returns "" or the capture's error.
+// Calls on_scan for every scan; returns "" or the recording's error.
 std::string for_each_scan(const std::string& capture, const core::ScanAssemblerConfig& scan,
-                          const std::function<void(const core::ScanView&)>& on_scan);
+                          const std::function<void(const core::ScanView&)>& on_scan,
+                          const std::string& topic = {});
 
 }  // namespace uavtrack::detect_cli

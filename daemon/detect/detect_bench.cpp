@@ -106,7 +106,7 @@ void add_detect_bench(CLI::App& bench) {
   c->callback([a] {
     const DetectBenchResult r = bench_detect(a->capture, a->runs);
     if (!r.error.empty()) {
-      std::fprintf(stderr, "uavtrack bench detect: %s\n", r.error.c_str());
+      std::fprintf(stderr, "uavtrack-bench detect: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
     if (a->json) {

@@ -1,5 +1,5 @@
 #pragma once
-// `uavtrack bench detect`: the cost of one detection run (range image of the integrated scans and
+// `uavtrack-bench detect`: the cost of one detection run (range image of the integrated scans and
 // the detector) on a capture, or on the synthetic stream when no capture is given.
 
 #include <string>

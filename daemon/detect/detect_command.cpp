@@ -18,6 +18,7 @@ namespace uavtrack::detect_cli {
 namespace {
 struct DetectArgs {
   std::string capture;
+  std::string topic;
   std::string save_images;
   int image_every = 10;
   std::string suite;
@@ -45,45 +46,49 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
   std::uint64_t runs_seen = 0, detections = 0, images = 0;
   core::TimeNs t_first = -1;
   std::string write_error;
-  const std::string err = for_each_scan(a.capture, cfg.scan, [&](const core::ScanView& scan) {
-    if (t_first < 0) t_first = scan.t_ns;
-    const auto d = stage.on_scan(scan, true);  // no tracker here: every run looks
-    if (stage.counters().runs == runs_seen) return;
-    runs_seen = stage.counters().runs;
-    const double t = core::to_seconds(scan.t_ns - t_first);
-    const auto* builtin = dynamic_cast<const detect::BuiltinDetector*>(&stage.detector());
-    static const std::vector<detect::Detection> kNone;
-    const auto& candidates = builtin ? builtin->candidates() : kNone;
-    if (d) {
-      ++detections;
-      if (a.json) {
-        std::printf(
-            "{\"t_s\": %.3f, \"sensor_t_ns\": %lld, \"x\": %.3f, \"y\": %.3f, \"z\": %.3f, "
-            "\"vx\": %.3f, \"vy\": %.3f, \"vz\": %.3f, \"range_m\": %.3f, \"points\": %d, "
-            "\"box\": [%d, %d, %d, %d], \"score\": %.3f}\n",
-            t, static_cast<long long>(scan.t_ns), d->position.x(), d->position.y(), d->position.z(),
-            d->velocity.x(), d->velocity.y(), d->velocity.z(), d->range_m, d->cluster_points,
-            d->box.rect.x, d->box.rect.y, d->box.rect.width, d->box.rect.height, d->score);
-      } else {
-        std::printf(
-            "t=%8.3f s  UAV at (%.2f, %.2f, %.2f) m, %.1f m away, %d points, size %.2f x "
-            "%.2f x %.2f m, box %dx%d at (%d, %d), score %.2f\n",
-            t, d->position.x(), d->position.y(), d->position.z(), d->range_m, d->cluster_points,
-            d->extent.x(), d->extent.y(), d->extent.z(), d->box.rect.width, d->box.rect.height,
-            d->box.rect.x, d->box.rect.y, d->score);
-      }
-    }
-    const bool save = !a.save_images.empty() && write_error.empty() &&
-                      (d || !candidates.empty() || (runs_seen - 1) % a.image_every == 0);
-    if (save && stage.last_image()) {
-      char name[64];
-      std::snprintf(name, sizeof name, "/range_%06llu.png",
-                    static_cast<unsigned long long>(runs_seen));
-      if (write_detection_png(a.save_images + name, *stage.last_image(), d, candidates,
-                              write_error))
-        ++images;
-    }
-  });
+  const std::string err = for_each_scan(
+      a.capture, cfg.scan,
+      [&](const core::ScanView& scan) {
+        if (t_first < 0) t_first = scan.t_ns;
+        const auto d = stage.on_scan(scan, true);  // no tracker here: every run looks
+        if (stage.counters().runs == runs_seen) return;
+        runs_seen = stage.counters().runs;
+        const double t = core::to_seconds(scan.t_ns - t_first);
+        const auto* builtin = dynamic_cast<const detect::BuiltinDetector*>(&stage.detector());
+        static const std::vector<detect::Detection> kNone;
+        const auto& candidates = builtin ? builtin->candidates() : kNone;
+        if (d) {
+          ++detections;
+          if (a.json) {
+            std::printf(
+                "{\"t_s\": %.3f, \"sensor_t_ns\": %lld, \"x\": %.3f, \"y\": %.3f, \"z\": %.3f, "
+                "\"vx\": %.3f, \"vy\": %.3f, \"vz\": %.3f, \"range_m\": %.3f, \"points\": %d, "
+                "\"box\": [%d, %d, %d, %d], \"score\": %.3f}\n",
+                t, static_cast<long long>(scan.t_ns), d->position.x(), d->position.y(),
+                d->position.z(), d->velocity.x(), d->velocity.y(), d->velocity.z(), d->range_m,
+                d->cluster_points, d->box.rect.x, d->box.rect.y, d->box.rect.width,
+                d->box.rect.height, d->score);
+          } else {
+            std::printf(
+                "t=%8.3f s  UAV at (%.2f, %.2f, %.2f) m, %.1f m away, %d points, size %.2f x "
+                "%.2f x %.2f m, box %dx%d at (%d, %d), score %.2f\n",
+                t, d->position.x(), d->position.y(), d->position.z(), d->range_m, d->cluster_points,
+                d->extent.x(), d->extent.y(), d->extent.z(), d->box.rect.width, d->box.rect.height,
+                d->box.rect.x, d->box.rect.y, d->score);
+          }
+        }
+        const bool save = !a.save_images.empty() && write_error.empty() &&
+                          (d || !candidates.empty() || (runs_seen - 1) % a.image_every == 0);
+        if (save && stage.last_image()) {
+          char name[64];
+          std::snprintf(name, sizeof name, "/range_%06llu.png",
+                        static_cast<unsigned long long>(runs_seen));
+          if (write_detection_png(a.save_images + name, *stage.last_image(), d, candidates,
+                                  write_error))
+            ++images;
+        }
+      },
+      a.topic);
   if (!err.empty()) {
     std::fprintf(stderr, "uavtrack detect: %s\n", err.c_str());
     return 2;
@@ -97,7 +102,8 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
     const auto& c = b->counters();
     std::printf(
         "built-in detector: %llu small groups; rejected: %llu size, %llu tall group, %llu "
-        "clearance, %llu neighbours, %llu below, %llu background; %llu fast streaks and %llu sparse "
+        "clearance, %llu neighbours, %llu below, %llu background; %llu fast streaks and %llu "
+        "sparse "
         "tracks judged; %llu unconfirmed\n",
         static_cast<unsigned long long>(c.groups), static_cast<unsigned long long>(c.rejected_size),
         static_cast<unsigned long long>(c.rejected_tall),
@@ -162,7 +168,8 @@ void add_detect_command(CLI::App& app) {
   auto a = std::make_shared<DetectArgs>();
   CLI::App* c = app.add_subcommand(
       "detect", "Automatic initialisation: the detector on a capture, or its figures on a suite");
-  c->add_option("file", a->capture, "Capture file (pcap or pcapng)");
+  c->add_option("file", a->capture, "Recording: pcap/pcapng, ROS 1 bag or Livox Viewer .lvx");
+  c->add_option("--topic", a->topic, "A bag's LiDAR topic (default: the only one)");
   c->add_option("--save-images", a->save_images,
                 "Write range images as PNG into this folder, detections drawn");
   c->add_option("--image-every", a->image_every, "Also write every Nth image without a detection")

@@ -237,7 +237,7 @@ std::string figures_markdown(const std::vector<TrackFigures>& tracks, double ben
     std::snprintf(
         b, sizeof b,
         "\nOne detection run (range image of 30 scans + built-in detector): %.1f ms mean, "
-        "%.1f ms max (`uavtrack bench detect`).\n",
+        "%.1f ms max (`uavtrack-bench detect`).\n",
         bench_ms_mean, bench_ms_max);
     out += b;
   }

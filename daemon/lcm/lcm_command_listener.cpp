@@ -1,14 +1,20 @@
 #include "lcm_command_listener.hpp"
 
 #include <chrono>
+#include <span>
 #include <string_view>
 #include <utility>
+
+#include "command_decoder.hpp"
 
 namespace uavtrack::lcm_io {
 
 namespace {
 constexpr int kPollMs = 100;  // how long stop() may wait for the thread
-}
+// Messages liblcm keeps for this thread; beyond, it drops them without telling anyone. Handling
+// one takes microseconds, so 10,000 (about 2 MB) is a second of a 10 kHz flood.
+constexpr int kQueueCapacity = 10'000;
+}  // namespace
 
 LcmCommandListener::LcmCommandListener(lcm::LCM& lcm, std::string channel, CommandLimits limits,
                                        Callback on_command, RefusalCallback on_refusal)
@@ -24,7 +30,7 @@ LcmCommandListener::LcmCommandListener(lcm::LCM& lcm, std::string channel, Comma
     pattern += ch;
   }
   subscription_ = lcm_.subscribe(pattern, &LcmCommandListener::on_message, this);
-  if (subscription_ != nullptr) subscription_->setQueueCapacity(100);
+  if (subscription_ != nullptr) subscription_->setQueueCapacity(kQueueCapacity);
 }
 
 LcmCommandListener::~LcmCommandListener() {
@@ -61,33 +67,44 @@ CommandCounters LcmCommandListener::counters() const {
 
 void LcmCommandListener::on_message(const lcm::ReceiveBuffer* rbuf,
                                     const std::string& /*channel*/) {
-  uavtrack::track_command_t m;
+  // Every byte here comes from whoever reaches the multicast group: nothing may escape.
+  try {
+    handle(std::span<const std::uint8_t>(static_cast<const std::uint8_t*>(rbuf->data),
+                                         rbuf->data_size));
+  } catch (...) {
+    count(false, "command handling failed", "command handling failed");
+  }
+}
+
+void LcmCommandListener::handle(std::span<const std::uint8_t> bytes) {
+  const DecodedCommand decoded = decode_command(bytes);
   ParsedCommand parsed;
   std::string seen;
-  if (m.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
-    parsed.refusal = "undecodable message of " + std::to_string(rbuf->data_size) +
-                     " bytes (not a uavtrack.track_command_t)";
+  if (!decoded.message) {
+    parsed.refusal = decoded.error;
     seen = "undecodable message";
   } else {
-    parsed = parse_command(m, limits_);
-    seen =
-        parsed.ok() ? describe(*parsed.command) : "kind " + std::to_string(m.kind) + " (refused)";
+    parsed = parse_command(*decoded.message, limits_);
+    seen = parsed.ok() ? describe(*parsed.command)
+                       : "kind " + std::to_string(decoded.message->kind) + " (refused)";
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++counters_.received;
-    counters_.last_command = seen;
-    if (parsed.ok()) {
-      ++counters_.accepted;
-    } else {
-      ++counters_.refused;
-      counters_.last_refusal = parsed.refusal;
-    }
-  }
+  count(parsed.ok(), seen, parsed.refusal);
   if (parsed.ok()) {
     if (on_command_) on_command_(*parsed.command);
   } else if (on_refusal_) {
     on_refusal_(parsed.refusal);
+  }
+}
+
+void LcmCommandListener::count(bool accepted, const std::string& seen, const std::string& refusal) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++counters_.received;
+  counters_.last_command = seen;
+  if (accepted) {
+    ++counters_.accepted;
+  } else {
+    ++counters_.refused;
+    counters_.last_refusal = refusal;
   }
 }
 

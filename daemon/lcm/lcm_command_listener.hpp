@@ -7,6 +7,7 @@
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
 #include <mutex>
+#include <span>
 #include <string>
 #include <thread>
 
@@ -50,6 +51,8 @@ class LcmCommandListener {
 
  private:
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void handle(std::span<const std::uint8_t> bytes);
+  void count(bool accepted, const std::string& seen, const std::string& refusal);
   void run();
 
   lcm::LCM& lcm_;

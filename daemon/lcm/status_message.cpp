@@ -40,8 +40,17 @@ void fill_from_pipeline(const pipeline::PipelineCounters& c, std::size_t ring_ca
                         StatusSnapshot& s) {
   s.packets = c.decoder.packets;
   s.points = c.decoder.points;
-  s.lost_packets = c.decoder.lost_packets_estimate;
-  s.drops = {{"ring_full", c.ring_drops}, {"late_points", c.scans.late_points}};
+  const pipeline::PacketTimelineCounters& time = c.decoder.time;
+  s.lost_packets = time.lost;
+  s.late_packets = time.late;
+  s.clock_restarts = time.restarts;
+  s.drops = {{"ring_full", c.ring_drops},
+             {"late_points", c.scans.late_points},
+             {"duplicate", time.duplicate},
+             {"time_ahead", time.future},
+             {"time_behind", time.past},
+             {"data_type", time.data_type},
+             {"time_unconfirmed", time.unconfirmed}};
   s.rejects.clear();
   for (std::size_t i = 0; i < c.decoder.rejected_by_reason.size(); ++i) {
     const std::uint64_t n = c.decoder.rejected_by_reason[i];
@@ -65,8 +74,29 @@ void fill_from_pipeline(const pipeline::PipelineCounters& c, std::size_t ring_ca
   s.gated_out = c.tracker.gated_out;
   s.tracks_started = c.tracker.tracks_started;
   s.tracks_lost = c.tracker.tracks_lost;
+  s.tracks_lost_no_points = c.tracker.lost_no_points;
+  s.tracks_lost_background = c.tracker.lost_background;
+  s.tracks_lost_diverged = c.tracker.lost_diverged;
   s.track_status = c.status;
   if (c.decoder.packets > 0) s.timestamp_type = c.decoder.last_timestamp_type;
+}
+
+void fill_from_session(const driver::SessionSnapshot& session, StatusSnapshot& s) {
+  s.device_state = static_cast<DeviceState>(session.state);
+  if (session.device) {
+    s.broadcast_code = session.device->broadcast_code;
+    s.device_ip = driver::to_string(session.device->command_endpoint.ip);
+  }
+  s.status_word = session.status_word;
+  s.timestamp_type = session.timestamp_type ? static_cast<int>(*session.timestamp_type) : -1;
+  s.packet_rate_hz = session.stats.packet_rate_hz;
+  s.point_rate_hz = session.stats.point_rate_hz;
+  const driver::SessionStats& st = session.stats;
+  s.drops.push_back({"foreign_no_device", st.foreign_no_device});
+  s.drops.push_back({"foreign_address", st.foreign_other_address});
+  s.drops.push_back({"foreign_port", st.foreign_other_port});
+  s.drops.push_back({"foreign_control", st.foreign_control});
+  s.foreign_broadcasts = st.foreign_broadcasts;
 }
 
 RateMeter::Rates RateMeter::update(std::int64_t now_ns, std::uint64_t packets, std::uint64_t scans,
@@ -137,6 +167,9 @@ void fill_status_message(const StatusSnapshot& s, std::int64_t sequence,
   out.gated_out = to_i64(s.gated_out);
   out.tracks_started = to_i64(s.tracks_started);
   out.tracks_lost = to_i64(s.tracks_lost);
+  out.tracks_lost_no_points = to_i64(s.tracks_lost_no_points);
+  out.tracks_lost_background = to_i64(s.tracks_lost_background);
+  out.tracks_lost_diverged = to_i64(s.tracks_lost_diverged);
   out.track_status = to_lcm_status(s.track_status);
   out.init_mode = static_cast<std::int8_t>(s.init_mode);
   out.track_started_by = static_cast<std::int8_t>(s.track_started_by);
@@ -150,6 +183,11 @@ void fill_status_message(const StatusSnapshot& s, std::int64_t sequence,
   out.commands_refused = to_i64(s.commands_refused);
   out.last_command = s.last_command;
   out.last_refusal = s.last_refusal;
+
+  out.late_packets = to_i64(s.late_packets);
+  out.clock_restarts = to_i64(s.clock_restarts);
+  out.foreign_broadcasts = to_i64(s.foreign_broadcasts);
+  out.commands_dropped = to_i64(s.commands_dropped);
 }
 
 uavtrack::tracker_status_t make_status_message(const StatusSnapshot& s, std::int64_t sequence) {

@@ -10,6 +10,7 @@
 #include "daemon_config.hpp"
 #include "tracking_pipeline.hpp"
 #include "uavtrack/core/track_state.hpp"
+#include "uavtrack/driver/session_logic.hpp"
 
 namespace uavtrack::lcm_io {
 
@@ -54,6 +55,9 @@ struct StatusSnapshot {
   std::uint64_t gated_out = 0;
   std::uint64_t tracks_started = 0;
   std::uint64_t tracks_lost = 0;
+  std::uint64_t tracks_lost_no_points = 0;  // by reason (core::EndReason)
+  std::uint64_t tracks_lost_background = 0;
+  std::uint64_t tracks_lost_diverged = 0;
   core::TrackStatus track_status = core::TrackStatus::waiting;
   InitMode init_mode = InitMode::command;
   pipeline::TrackOrigin track_started_by = pipeline::TrackOrigin::none;  // current track's start
@@ -68,13 +72,23 @@ struct StatusSnapshot {
   std::uint64_t commands_refused = 0;
   std::string last_command;
   std::string last_refusal;
+
+  // Untrusted input.
+  std::uint64_t late_packets = 0;
+  std::uint64_t clock_restarts = 0;
+  std::uint64_t foreign_broadcasts = 0;
+  std::uint64_t commands_dropped = 0;
 };
 
-// Copies the pipeline's counters into the data-path and tracker fields: packets, points, lost
-// packets, drops (ring full, late points) and rejects (each decoder reason with a count, by name).
+// Copies the pipeline's counters into the data-path and tracker fields: packets, points, lost and
+// late packets, clock restarts, drops (ring full, late points, duplicates and each timestamp
+// reason) and rejects (each decoder reason with a count, by name). Call before fill_from_session.
 // Rates, device, CPU and command fields are left alone.
 void fill_from_pipeline(const pipeline::PipelineCounters& c, std::size_t ring_capacity,
                         StatusSnapshot& s);
+// The device fields (state, code, address, status word, time sync, rates) from the session, its
+// foreign datagrams appended to the drops by reason, and the foreign broadcasts.
+void fill_from_session(const driver::SessionSnapshot& session, StatusSnapshot& s);
 
 // Rates between two successive reports: packets/s, scans/s and CPU use of the process.
 class RateMeter {

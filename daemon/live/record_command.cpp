@@ -47,18 +47,28 @@ int run(const RecordArgs& a) {
     std::fprintf(stderr, "recording to %s (data port %u); Ctrl-C to stop\n", a.out.c_str(),
                  static_cast<unsigned>(ingest.data_port()));
     const auto start = std::chrono::steady_clock::now();
-    while (!g_stop.load()) {
+    // A failed write (a full disk) ends the recording: what follows could not be kept either.
+    while (!g_stop.load() && ingest.record_failures() == 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       if (a.seconds > 0.0 &&
           std::chrono::steady_clock::now() - start >= std::chrono::duration<double>(a.seconds))
         break;
     }
     ingest.stop();
-    std::printf("recorded %llu datagrams in %llu file(s), last %s%s\n",
+    const bool closed = writer.close();
+    if (!closed || ingest.record_failures() > 0) {
+      std::fprintf(
+          stderr, "uavtrack record: %s\n",
+          writer.error().empty() ? "a datagram could not be written" : writer.error().c_str());
+      std::printf("recording stopped: %llu datagrams kept in %llu file(s), last %s\n",
+                  static_cast<unsigned long long>(writer.records()),
+                  static_cast<unsigned long long>(writer.files()), writer.current_path().c_str());
+      return 1;
+    }
+    std::printf("recorded %llu datagrams in %llu file(s), last %s\n",
                 static_cast<unsigned long long>(writer.records()),
-                static_cast<unsigned long long>(writer.files()), writer.current_path().c_str(),
-                ingest.record_failures() > 0 ? " (some writes failed)" : "");
-    return ingest.record_failures() > 0 ? 1 : 0;
+                static_cast<unsigned long long>(writer.files()), writer.current_path().c_str());
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "uavtrack record: %s\n", e.what());
     return 2;

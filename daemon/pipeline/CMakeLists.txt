@@ -1,8 +1,11 @@
 # The live and replay path: decode, ring, scan assembly, tracker thread, state sinks.
 find_package(Threads REQUIRED)
 add_library(uavtrack_pipeline STATIC
+  bag_state_writer.cpp
   datagram_decoder.cpp
+  packet_timeline.cpp
   detection_stage.cpp
+  recorded_points.cpp
   status_timeline.cpp
   tracking_pipeline.cpp
   trajectory_files.cpp
@@ -10,5 +13,6 @@ add_library(uavtrack_pipeline STATIC
 )
 target_include_directories(uavtrack_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack_pipeline PUBLIC uavtrack_core uavtrack_detect uavtrack_driver_codec
+                                               uavtrack_recording
                                                Threads::Threads)
 uavtrack_warnings(uavtrack_pipeline)

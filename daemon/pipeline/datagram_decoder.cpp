@@ -1,9 +1,5 @@
 #include "datagram_decoder.hpp"
 
-#include <algorithm>
-#include <climits>
-#include <cmath>
-
 #include "uavtrack/driver/data_packet.hpp"
 
 namespace uavtrack::pipeline {
@@ -21,33 +17,21 @@ bool DatagramDecoder::decode(std::span<const std::uint8_t> payload, PointBlock& 
     ++counters_.rejected;
     const auto reason = static_cast<std::size_t>(packet.error());
     if (reason < kDecodeErrorCount) ++counters_.rejected_by_reason[reason];
+    timeline_.note_refused();
     return false;
   }
+  const TimeVerdict verdict =
+      timeline_.judge(packet->header.data_type, packet->time_ns, packet->record_count);
+  counters_.time = timeline_.counters();
+  counters_.gaps = counters_.time.gaps;
+  counters_.lost_packets_estimate = counters_.time.lost;
+  if (!is_accepted(verdict)) return false;
+
   block.count = static_cast<std::uint32_t>(packet->point_count);
   ++counters_.packets;
   counters_.points += packet->point_count;
   counters_.last_status_code = packet->header.status_code;
   counters_.last_timestamp_type = static_cast<std::uint8_t>(packet->header.timestamp_type);
-
-  const auto& layout = driver::layout_of(packet->header.data_type);
-  const std::int64_t interval =
-      layout.record_interval_ns * static_cast<std::int64_t>(layout.records_per_packet);
-  const std::int64_t t = packet->time_ns;
-  if (have_last_ && interval == last_interval_ns_ && interval > 0) {
-    // In double: a device's clock may jump anywhere in int64 (reboot, new time source).
-    const double late = static_cast<double>(t) - static_cast<double>(expected_next_ns_);
-    if (late > 0.8 * static_cast<double>(interval)) {  // over 1.8 packet intervals apart
-      ++counters_.gaps;
-      const double lost = std::min(1e12, std::round(late / static_cast<double>(interval)));
-      counters_.lost_packets_estimate += static_cast<std::uint64_t>(lost);
-    }
-  }
-  have_last_ = true;
-  last_interval_ns_ = interval;
-  // Saturating: the next packet is expected one packet later, unless that is past int64.
-  const std::int64_t span =
-      static_cast<std::int64_t>(packet->record_count) * layout.record_interval_ns;
-  expected_next_ns_ = t > INT64_MAX - span ? INT64_MAX : t + span;
   return true;
 }
 

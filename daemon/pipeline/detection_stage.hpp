@@ -48,6 +48,8 @@ class DetectionStage {
   detect::RangeImage image(core::TimeNs t_ns) const;
   const detect::RangeImage* last_image() const { return last_image_ ? &*last_image_ : nullptr; }
   detect::Detector& detector() { return *detector_; }
+  // The tracker's static scene, for a detector that uses one.
+  void use_static_scene(const core::StaticScene* scene) { detector_->use_static_scene(scene); }
   const DetectionCounters& counters() const { return counters_; }
   const DetectionStageConfig& config() const { return c_; }
 

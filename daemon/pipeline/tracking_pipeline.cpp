@@ -34,7 +34,10 @@ TrackingPipeline::TrackingPipeline(const PipelineConfig& config, std::vector<Sta
       commands_(64),
       wake_backlog_(std::max<std::size_t>(1, config.ring_blocks / 8)),
       detection_(std::make_unique<DetectionStage>(config.detection)),
-      auto_init_(config.detection.enabled) {}
+      auto_init_(config.detection.enabled) {
+  // One static scene: the tracker learns it, the detector reads it.
+  detection_->use_static_scene(&tracker_.scene());
+}
 
 TrackingPipeline::~TrackingPipeline() { stop(); }
 
@@ -51,6 +54,20 @@ void TrackingPipeline::push_datagram(std::span<const std::uint8_t> payload,
   }
   if (!ok) return;
   staging_.arrival_ns = arrival_ns;
+  queue_staging();
+}
+
+void TrackingPipeline::push_points(std::span<const core::Point> points, std::int64_t arrival_ns) {
+  for (std::size_t at = 0; at < points.size(); at += staging_.points.size()) {
+    const std::size_t n = std::min(staging_.points.size(), points.size() - at);
+    std::copy_n(points.begin() + static_cast<std::ptrdiff_t>(at), n, staging_.points.begin());
+    staging_.count = static_cast<std::uint32_t>(n);
+    staging_.arrival_ns = arrival_ns;
+    queue_staging();
+  }
+}
+
+void TrackingPipeline::queue_staging() {
   while (!ring_.push(staging_)) {
     if (!c_.wait_when_full || stopping_.load()) {
       ring_drops_.fetch_add(1, std::memory_order_relaxed);
@@ -70,15 +87,18 @@ void TrackingPipeline::push_datagram(std::span<const std::uint8_t> payload,
   last_pushed_period_ = period;
 }
 
-void TrackingPipeline::command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+bool TrackingPipeline::command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
                                      TrackOrigin origin) {
-  commands_.push(Command{Command::Kind::start, p, v, origin});
+  const bool queued = commands_.push(Command{Command::Kind::start, p, v, origin});
   wake();
+  return queued;
 }
 
-void TrackingPipeline::command_reset() {
-  commands_.push(Command{Command::Kind::reset, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+bool TrackingPipeline::command_reset() {
+  const bool queued = commands_.push(
+      Command{Command::Kind::reset, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
   wake();
+  return queued;
 }
 
 void TrackingPipeline::run_commands() {

@@ -54,12 +54,16 @@ class TrackingPipeline {
   // Ingest thread: decodes one data datagram and queues its points. arrival_ns: monotonic host
   // time of reception (0 when replaying).
   void push_datagram(std::span<const std::uint8_t> payload, std::int64_t arrival_ns);
-  // Any thread: start the track at p (with velocity v), or drop it.
-  void command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
+  // Ingest thread: points decoded elsewhere (a recording's messages), with their sensor times;
+  // queued in blocks like a datagram's points.
+  void push_points(std::span<const core::Point> points, std::int64_t arrival_ns);
+  // Any thread: start the track at p (with velocity v), or drop it. False when the command queue
+  // was full and the command was dropped.
+  bool command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
                      TrackOrigin origin = TrackOrigin::command);
   // Any thread: switch automatic initialisation on or off (live: init_mode commands).
   void set_auto_init(bool on) { auto_init_.store(on); }
-  void command_reset();
+  bool command_reset();
   // Processes everything queued, emits the last open scan and stops the tracker thread.
   void finish();
   // Stops the tracker thread now (queued blocks are dropped).
@@ -75,6 +79,7 @@ class TrackingPipeline {
     TrackOrigin origin = TrackOrigin::command;
   };
   void tracker_loop();
+  void queue_staging();
   void wake();
   void wake_always();
   void process(const PointBlock& b);

@@ -47,7 +47,7 @@ CsvWriter::CsvWriter(std::FILE* out) : out_(out) {
   std::fprintf(out_,
                "t,seq,status,x,y,z,vx,vy,vz,var_x,var_y,var_z,var_vx,var_vy,var_vz,speed,heading,"
                "turn_rate,omega,ast_window,ast_points,ast_measured,adt_window,adt_points,"
-               "adt_measured\n");
+               "adt_measured,end_reason\n");
 }
 
 void CsvWriter::on_state(const PublishedState& p) {
@@ -68,8 +68,9 @@ void CsvWriter::on_state(const PublishedState& p) {
   } else {
     std::fprintf(out_, ",,,,,,,,,,,,,,,");  // 15 empty estimate columns
   }
-  std::fprintf(out_, ",%.4f,%d,%d,%d,%d,%d,%d\n", s.omega, s.ast.window_scans, s.ast.points,
-               s.ast.measured ? 1 : 0, s.adt.window_scans, s.adt.points, s.adt.measured ? 1 : 0);
+  std::fprintf(out_, ",%.4f,%d,%d,%d,%d,%d,%d,%s\n", s.omega, s.ast.window_scans, s.ast.points,
+               s.ast.measured ? 1 : 0, s.adt.window_scans, s.adt.points, s.adt.measured ? 1 : 0,
+               s.end_reason == core::EndReason::none ? "" : core::to_string(s.end_reason));
 }
 
 }  // namespace uavtrack::pipeline

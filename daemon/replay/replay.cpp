@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <thread>
 
+#include "../pipeline/bag_state_writer.hpp"
 #include "../pipeline/datagram_decoder.hpp"
 #include "../pipeline/status_timeline.hpp"
 #include "../pipeline/trajectory_files.hpp"
@@ -115,6 +117,12 @@ ReplayResult run_replay(const ReplayRequest& q) {
     truth = pipeline::read_tum(q.truth);
     if (!truth.error.empty()) return failure(2, truth.error);
   }
+  std::optional<pipeline::BagStateWriter> bag;
+  if (!q.out_bag.empty()) {
+    bag.emplace(q.out_bag);
+    if (!bag->ok()) return failure(2, bag->error());
+    sinks.push_back(&*bag);
+  }
 
   pipeline::PipelineConfig pc = q.pipeline;
   pc.wait_when_full = true;  // the same states at any speed
@@ -122,41 +130,59 @@ ReplayResult run_replay(const ReplayRequest& q) {
   const auto wall_start = std::chrono::steady_clock::now();
   Progress progress(q.progress);
   do {
-    driver::CaptureSource source(q.capture, q.filter);
-    if (!source.ok()) return failure(2, source.error());
+    recording::OpenedRecording opened =
+        recording::open_recording(q.capture, recording::RecordingOptions{q.filter, q.topic});
+    if (!opened.source) return failure(opened.bad_recording ? 3 : 2, opened.error);
+    recording::RecordedSource& source = *opened.source;
+    r.started = true;
     pipeline::TrackingPipeline pipe(pc, sinks);
     if (q.init)
       pipe.command_start(*q.init, q.init_velocity.value_or(Eigen::Vector3d::Zero()),
                          pipeline::TrackOrigin::position);
     pipe.start();
-    driver::CapturedDatagram d;
+    recording::RecordedItem item;
     std::int64_t first_ns = -1, last_ns = 0;
     const auto pass_start = std::chrono::steady_clock::now();
     pipeline::DatagramDecoder start_decoder;
     pipeline::PointBlock start_block;
     bool reached_start = !q.start_ns;
-    while (source.next(d)) {
+    while (source.next(item)) {
+      std::span<const core::Point> points = item.points;
       if (!reached_start) {
-        // Packets before the start (or not decodable as points) are left out until it is reached.
-        if (!start_decoder.decode(d.udp.payload, start_block) || start_block.count == 0 ||
-            start_block.points[0].t_ns < *q.start_ns)
-          continue;
+        // Data before the start (or not decodable as points) is left out until it is reached.
+        if (item.kind == recording::RecordedItem::Kind::datagram) {
+          if (!start_decoder.decode(item.datagram, start_block) || start_block.count == 0 ||
+              start_block.points[0].t_ns < *q.start_ns)
+            continue;
+        } else {
+          const auto from = std::find_if(points.begin(), points.end(), [&](const core::Point& p) {
+            return p.t_ns >= *q.start_ns;
+          });
+          if (from == points.end()) continue;
+          points = points.subspan(static_cast<std::size_t>(from - points.begin()));
+        }
         reached_start = true;
       }
-      if (first_ns < 0) first_ns = d.capture_ns;
-      last_ns = d.capture_ns;
+      if (first_ns < 0) first_ns = item.record_ns;
+      last_ns = item.record_ns;
       if (q.speed > 0.0) {
-        const auto due = pass_start + std::chrono::nanoseconds(static_cast<std::int64_t>(
-                                          static_cast<double>(d.capture_ns - first_ns) / q.speed));
+        const auto due =
+            pass_start + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                             static_cast<double>(item.record_ns - first_ns) / q.speed));
         std::this_thread::sleep_until(due);
       }
-      pipe.push_datagram(d.udp.payload, 0);
+      if (item.kind == recording::RecordedItem::Kind::datagram)
+        pipe.push_datagram(item.datagram, 0);
+      else
+        pipe.push_points(points, 0);
       progress.update(
           source.progress(),
           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
     }
     pipe.finish();
-    r.capture = source.counters();
+    if (const auto* c = source.capture_counters()) r.capture = *c;
+    r.source_summary = source.describe();
+    r.kind = source.kind();
     r.pipeline = pipe.counters();
     r.capture_seconds += first_ns < 0 ? 0.0 : core::to_seconds(last_ns - first_ns);
     if (!source.error().empty()) {
@@ -168,64 +194,61 @@ ReplayResult run_replay(const ReplayRequest& q) {
   } while (q.loop);
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (bag) {
+    if (!truth.poses.empty())
+      bag->write_truth(scored_truth(truth.poses, q.score_from_ns ? q.score_from_ns : q.start_ns));
+    if (!bag->close() && r.exit_code == 0) {
+      r.exit_code = 2;
+      r.error = bag->error();
+    }
+    r.bag_states = bag->states();
+  }
   r.states = timeline.scans();
   r.tum_lines = tum ? tum->lines() : 0;
   r.timeline = timeline.describe();
   if (!q.truth.empty())
-    r.error_vs_truth =
-        core::evaluate(timeline.estimates(), scored_truth(truth.poses, q.start_ns), r.rule);
+    r.error_vs_truth = core::evaluate(
+        timeline.estimates(),
+        scored_truth(truth.poses, q.score_from_ns ? q.score_from_ns : q.start_ns), r.rule);
   return r;
 }
 
 std::string format_summary(const ReplayRequest& q, const ReplayResult& r) {
   std::ostringstream o;
-  const auto& c = r.capture;
   const auto& p = r.pipeline;
-  o << "capture   " << q.capture << "\n";
-  o << "records   " << c.records << " read, " << c.datagrams << " to data port "
-    << q.filter.data_port;
-  std::uint64_t skipped = c.other_port + c.other_source;
-  for (auto n : c.skipped_frames) skipped += n;
-  o << ", " << skipped << " skipped";
-  if (skipped > 0) {
-    o << " (";
-    bool first = true;
-    const auto part = [&](const char* what, std::uint64_t n) {
-      if (n == 0) return;
-      o << (first ? "" : ", ") << what << " " << n;
-      first = false;
-    };
-    part("other port", c.other_port);
-    part("other source", c.other_source);
-    for (int i = 0; i < driver::kFrameSkipCount; ++i)
-      part(std::string(driver::to_string(static_cast<driver::FrameSkip>(i))).c_str(),
-           c.skipped_frames[static_cast<std::size_t>(i)]);
-    o << ")";
-  }
-  o << "\n";
-  o << "packets   " << p.decoder.packets << " point packets (" << p.decoder.points << " points), "
-    << p.decoder.imu_packets << " IMU, " << p.decoder.rejected << " rejected";
-  if (p.decoder.rejected > 0) {
-    o << " (";
-    bool first = true;
-    for (std::size_t i = 0; i < pipeline::kDecodeErrorCount; ++i) {
-      if (p.decoder.rejected_by_reason[i] == 0) continue;
-      o << (first ? "" : ", ") << driver::to_string(static_cast<driver::DecodeError>(i)) << " "
-        << p.decoder.rejected_by_reason[i];
-      first = false;
+  o << "recording " << q.capture << " (" << recording::to_string(r.kind) << ")\n";
+  o << r.source_summary;
+  if (r.kind != recording::RecordingKind::ros1_bag) {  // a bag's points come without packets
+    o << "packets   " << p.decoder.packets << " point packets (" << p.decoder.points << " points), "
+      << p.decoder.imu_packets << " IMU, " << p.decoder.rejected << " rejected";
+    if (p.decoder.rejected > 0) {
+      o << " (";
+      bool first = true;
+      for (std::size_t i = 0; i < pipeline::kDecodeErrorCount; ++i) {
+        if (p.decoder.rejected_by_reason[i] == 0) continue;
+        o << (first ? "" : ", ") << driver::to_string(static_cast<driver::DecodeError>(i)) << " "
+          << p.decoder.rejected_by_reason[i];
+        first = false;
+      }
+      o << ")";
     }
-    o << ")";
+    o << "\n";
+    o << "gaps      " << p.decoder.gaps << " in sensor time (" << p.decoder.lost_packets_estimate
+      << " packets lost)\n";
+    const auto& t = p.decoder.time;
+    o << "times     " << t.late << " late, " << t.duplicate << " duplicate, " << t.future
+      << " too far ahead, " << t.past << " too far behind, " << t.data_type << " of another type, "
+      << t.unconfirmed << " before the stream's clock was confirmed, " << t.restarts
+      << " clock restarts\n";
   }
-  o << "\n";
-  o << "gaps      " << p.decoder.gaps << " in sensor time (about "
-    << p.decoder.lost_packets_estimate << " packets lost)\n";
   o << "points    " << p.tracker.points.accepted << " near the track (indexed), "
-    << p.tracker.points.outside_region << " elsewhere, " << p.tracker.points.no_return
-    << " no-return, " << p.tracker.points.non_finite << " non-finite, " << p.scans.late_points
-    << " late\n";
+    << p.tracker.points.outside_region << " elsewhere, " << p.tracker.points.static_scene
+    << " on the static scene, " << p.tracker.points.no_return << " no-return, "
+    << p.tracker.points.non_finite << " non-finite, " << p.scans.late_points << " late\n";
   o << "scans     " << p.scans.scans << " (" << p.scans.empty_scans << " empty), " << r.states
     << " states";
   if (!q.out_tum.empty()) o << ", " << r.tum_lines << " lines to " << q.out_tum;
+  if (!q.out_bag.empty()) o << ", " << r.bag_states << " to " << q.out_bag;
   o << "\n";
   o << "status    " << r.timeline << "\n";
   char buf[200];

@@ -99,9 +99,9 @@ int run(ReplayArgs& a) {
   }
   q.progress = !a.quiet;
   const ReplayResult r = run_replay(q);
-  if (r.exit_code == 2) {
+  if (r.exit_code == 2 || !r.started) {
     std::fprintf(stderr, "uavtrack replay: %s\n", r.error.c_str());
-    return 2;
+    return r.exit_code;
   }
   std::fputs(format_summary(q, r).c_str(), stdout);
   return r.exit_code;
@@ -110,9 +110,15 @@ int run(ReplayArgs& a) {
 
 void add_replay_command(CLI::App& app) {
   auto args = std::make_shared<ReplayArgs>();
-  CLI::App* c = app.add_subcommand(
-      "replay", "Replay a pcap/pcapng capture through the live decode and tracking path");
-  c->add_option("file", args->request.capture, "Capture file (pcap or pcapng)")->required();
+  CLI::App* c =
+      app.add_subcommand("replay", "Replay a recording through the live decode and tracking path");
+  c->add_option("file", args->request.capture,
+                "Recording: pcap/pcapng capture, ROS 1 bag or Livox Viewer .lvx (told apart by "
+                "content)")
+      ->required();
+  c->add_option("--topic", args->request.topic,
+                "A bag's LiDAR topic (livox_ros_driver/CustomMsg or sensor_msgs/PointCloud2; "
+                "default: the only one)");
   c->add_option("--speed", args->speed, "'max' (as fast as possible), 1 (real time) or a factor")
       ->capture_default_str();
   c->add_flag("--loop", args->request.loop, "Replay again and again (each pass a fresh track)");
@@ -129,6 +135,9 @@ void add_replay_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--source-ip", args->source_ip, "Only datagrams from this device IP");
   c->add_option("--out", args->request.out_tum, "States as a TUM trajectory (t x y z qx qy qz qw)");
+  c->add_option("--bag-out", args->request.out_bag,
+                "States as a ROS 1 bag: /uavtrack/pose (geometry_msgs/PoseWithCovarianceStamped), "
+                "/uavtrack/odometry (nav_msgs/Odometry), and /uavtrack/truth with --truth");
   c->add_option("--csv", args->request.out_csv,
                 "States with velocity, covariance, windows and status as CSV");
   c->add_option("--truth", args->request.truth, "Ground truth (TUM) to report the RMSE against");

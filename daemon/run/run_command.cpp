@@ -1,9 +1,10 @@
 #include "run_command.hpp"
 
-#include <pthread.h>
 #include <signal.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -11,11 +12,15 @@
 #include <mutex>
 
 #include "config_cli.hpp"
+#include "daemon_signals.hpp"
 #include "detection_config.hpp"
 #include "lcm_command_listener.hpp"
 #include "lcm_publishers.hpp"
+#include "lcm_url.hpp"
 #include "live_ingest.hpp"
+#include "log_throttle.hpp"
 #include "systemd_notify.hpp"
+#include "udp_sockets.hpp"
 
 namespace uavtrack::run {
 
@@ -93,15 +98,13 @@ int run(const config::ConfigArgs& args) {
   }
   config::setup_logging(cfg.log_level);
 
-  // Signals are taken by this thread alone (sigwait), so every other thread starts with them
-  // blocked.
-  sigset_t signals;
-  sigemptyset(&signals);
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&signals, s);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // Taken by this thread alone (sigtimedwait); main() blocked them before any thread started.
+  const sigset_t signals = daemon_signals();
+  block_daemon_signals();
 
+  const auto url = config::parse_lcm_url(cfg.lcm.url);  // checked by load_config already
   lcm::LCM lcm(cfg.lcm.url);
-  if (!lcm.good()) {
+  if (!url.url || !lcm.good()) {
     spdlog::critical("LCM: cannot open {} (for udpm, the host needs a multicast route)",
                      cfg.lcm.url);
     return 1;
@@ -128,6 +131,7 @@ int run(const config::ConfigArgs& args) {
   // The pipeline's command queue takes one producer at a time: the listener's thread and the
   // tracker thread (restarts in init_mode position) both go through this mutex.
   std::mutex command_mutex;
+  std::atomic<std::uint64_t> commands_queue_full{0};
   if (cfg.track.init_mode == config::InitMode::position && cfg.track.start_position)
     pipe.command_start(*cfg.track.start_position, cfg.track.start_velocity,
                        pipeline::TrackOrigin::position);
@@ -138,78 +142,107 @@ int run(const config::ConfigArgs& args) {
     }
     spdlog::info("no track: starting again at track.start_position");
     const std::lock_guard lock(command_mutex);
-    pipe.command_start(*cfg.track.start_position, cfg.track.start_velocity,
-                       pipeline::TrackOrigin::position);
-    return true;
+    return pipe.command_start(*cfg.track.start_position, cfg.track.start_velocity,
+                              pipeline::TrackOrigin::position);
   };
 
   lcm_io::CommandLimits limits;
   limits.max_abs_position_m = cfg.track.max_abs_position_m;
   limits.max_abs_velocity_mps = cfg.track.max_abs_velocity_mps;
   limits.detect_available = true;
-  lcm::LCM command_lcm(cfg.lcm.url);  // its own instance: handled by the listener's thread only
-  lcm_io::LcmCommandListener listener(
-      command_lcm, cfg.lcm.command_channel, limits,
-      [&](const lcm_io::Command& c) {
-        switch (c.kind) {
-          case lcm_io::Command::Kind::start:
-            spdlog::info("command: start the track at ({:.2f}, {:.2f}, {:.2f})", c.position.x(),
-                         c.position.y(), c.position.z());
-            {
+  // Anyone who reaches the multicast group can send commands: refusals are logged at most once a
+  // second, with the number left out.
+  config::LogThrottle refusal_log;
+  config::LogThrottle command_log(100'000'000);
+  const auto queued = [&commands_queue_full](bool ok) {
+    if (!ok) commands_queue_full.fetch_add(1, std::memory_order_relaxed);
+  };
+  std::unique_ptr<lcm::LCM> command_lcm;  // its own instance: handled by the listener's thread only
+  std::unique_ptr<lcm_io::LcmCommandListener> listener;
+  if (cfg.lcm.accept_commands) {
+    command_lcm = std::make_unique<lcm::LCM>(cfg.lcm.url);
+    listener = std::make_unique<lcm_io::LcmCommandListener>(
+        *command_lcm, cfg.lcm.command_channel, limits,
+        [&](const lcm_io::Command& c) {
+          // Valid commands can flood too: at most ten lines a second, with the number left out.
+          std::uint64_t left_out = 0;
+          if (command_log.allow(pipeline::monotonic_ns(), left_out)) {
+            if (left_out > 0) spdlog::info("{} more commands since the last line", left_out);
+            spdlog::info("command: {}", lcm_io::describe(c));
+          }
+          switch (c.kind) {
+            case lcm_io::Command::Kind::start: {
               const std::lock_guard lock(command_mutex);
-              pipe.command_start(c.position, c.velocity);
+              queued(pipe.command_start(c.position, c.velocity));
+              break;
             }
-            break;
-          case lcm_io::Command::Kind::reset: {
-            spdlog::info("command: reset the track");
-            const std::lock_guard lock(command_mutex);
-            pipe.command_reset();
-            break;
+            case lcm_io::Command::Kind::reset: {
+              const std::lock_guard lock(command_mutex);
+              queued(pipe.command_reset());
+              break;
+            }
+            case lcm_io::Command::Kind::set_init_mode: {
+              const std::lock_guard lock(mode_mutex);
+              init_mode = c.init_mode;
+              pipe.set_auto_init(c.init_mode == config::InitMode::detect);
+              break;
+            }
           }
-          case lcm_io::Command::Kind::set_init_mode: {
-            const std::lock_guard lock(mode_mutex);
-            init_mode = c.init_mode;
-            pipe.set_auto_init(c.init_mode == config::InitMode::detect);
-            spdlog::info("command: initialisation mode {}", config::to_string(c.init_mode));
-            break;
+        },
+        [&refusal_log](const std::string& reason) {
+          std::uint64_t left_out = 0;
+          if (!refusal_log.allow(pipeline::monotonic_ns(), left_out)) return;
+          if (left_out > 0) {
+            spdlog::warn("command refused: {} ({} more refused since the last line)", reason,
+                         left_out);
+          } else {
+            spdlog::warn("command refused: {}", reason);
           }
-        }
-      },
-      [](const std::string& reason) { spdlog::warn("command refused: {}", reason); });
+        });
+  }
 
+  config::LogThrottle status_word_log;
   std::unique_ptr<live::LiveIngest> ingest;
   try {
-    ingest = std::make_unique<live::LiveIngest>(session_config(cfg.device), &pipe, nullptr,
-                                                [](const driver::SessionEvent& e) {
-                                                  if (e.kind == driver::SessionEvent::Kind::lost) {
-                                                    spdlog::warn("device: {}", e.text);
-                                                  } else {
-                                                    spdlog::info("device: {}", e.text);
-                                                  }
-                                                });
+    ingest = std::make_unique<live::LiveIngest>(
+        session_config(cfg.device), &pipe, nullptr,
+        [&status_word_log](const driver::SessionEvent& e) {
+          using K = driver::SessionEvent::Kind;
+          if (e.kind == K::status_changed) {
+            // Each data packet carries the status word: a damaged one must not flood the log.
+            std::uint64_t left_out = 0;
+            if (status_word_log.allow(pipeline::monotonic_ns(), left_out))
+              spdlog::info("device: {}", e.text);
+          } else if (e.kind == K::lost || e.kind == K::foreign_broadcast) {
+            spdlog::warn("device: {}", e.text);
+          } else {
+            spdlog::info("device: {}", e.text);
+          }
+        });
   } catch (const std::exception& e) {
     spdlog::critical("device sockets: {}", e.what());
     return 1;
   }
   pipe.start();
-  listener.start();
+  if (listener) listener->start();
   ingest->start();
   notifier.ready_with_status(describe_device(ingest->snapshot()));
   spdlog::info("up: data port {}, LCM {} (state {}, status {}, commands {})", ingest->data_port(),
-               cfg.lcm.url, cfg.lcm.state_channel, cfg.lcm.status_channel, cfg.lcm.command_channel);
+               cfg.lcm.url, cfg.lcm.state_channel, cfg.lcm.status_channel,
+               listener ? cfg.lcm.command_channel : "switched off by lcm.accept_commands");
 
   const auto started = std::chrono::steady_clock::now();
   const auto period = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(cfg.lcm.status_period_s));
   lcm_io::RateMeter meter;
   std::string last_status_text;
-  int exit_code = 0;
-  for (auto next = started;;) {
-    next += period;
-    const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
-        next - std::chrono::steady_clock::now());
-    const timespec ts{static_cast<time_t>(std::max<std::int64_t>(0, wait.count()) / 1'000'000'000),
-                      static_cast<long>(std::max<std::int64_t>(0, wait.count()) % 1'000'000'000)};
+  // A signal wakes the wait early; the report stays due at its time (a SIGHUP must not skip one).
+  for (auto next = started + period;;) {
+    const auto wait =
+        std::max(std::chrono::nanoseconds(0), std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                  next - std::chrono::steady_clock::now()));
+    const timespec ts{static_cast<time_t>(wait.count() / 1'000'000'000),
+                      static_cast<long>(wait.count() % 1'000'000'000)};
     const int sig = sigtimedwait(&signals, nullptr, &ts);
     if (sig == SIGINT || sig == SIGTERM) {
       spdlog::info("signal {}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
@@ -217,26 +250,22 @@ int run(const config::ConfigArgs& args) {
     }
     if (sig == SIGHUP) {
       spdlog::info("SIGHUP: the configuration is read at start; restart the service to reload it");
-      continue;
+    } else if (sig > 0) {
+      spdlog::info("signal {} ignored", sig == SIGUSR1 ? "SIGUSR1" : "SIGUSR2");
     }
-    // The 1 Hz status.
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next) continue;
+    // Late by more than a period (a stalled host): the next report one period from now.
+    next = now - next >= period ? now + period : next + period;
+
+    // The status report.
     const driver::SessionSnapshot session = ingest->snapshot();
     const pipeline::PipelineCounters counters = pipe.counters();
-    const lcm_io::CommandCounters commands = listener.counters();
     lcm_io::StatusSnapshot s;
-    const auto now = std::chrono::steady_clock::now();
     s.wall_time_us = live::realtime_ns() / 1000;
     s.uptime_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now - started).count();
     lcm_io::fill_from_pipeline(counters, cfg.ring_blocks, s);
-    s.device_state = static_cast<lcm_io::DeviceState>(session.state);
-    if (session.device) {
-      s.broadcast_code = session.device->broadcast_code;
-      s.device_ip = driver::to_string(session.device->command_endpoint.ip);
-    }
-    s.status_word = session.status_word;
-    s.timestamp_type = session.timestamp_type ? static_cast<int>(*session.timestamp_type) : -1;
-    s.packet_rate_hz = session.stats.packet_rate_hz;
-    s.point_rate_hz = session.stats.point_rate_hz;
+    lcm_io::fill_from_session(session, s);
     const auto rates = meter.update(s.uptime_ns, counters.decoder.packets, counters.scans.scans,
                                     lcm_io::process_cpu_ns());
     s.scan_rate_hz = rates.scans_per_s;
@@ -246,10 +275,16 @@ int run(const config::ConfigArgs& args) {
       const std::lock_guard lock(mode_mutex);
       s.init_mode = init_mode;
     }
-    s.commands_accepted = commands.accepted;
-    s.commands_refused = commands.refused;
-    s.last_command = commands.last_command;
-    s.last_refusal = commands.last_refusal;
+    if (listener) {
+      const lcm_io::CommandCounters commands = listener->counters();
+      s.commands_accepted = commands.accepted;
+      s.commands_refused = commands.refused;
+      s.last_command = commands.last_command;
+      s.last_refusal = commands.last_refusal;
+      s.commands_dropped =
+          commands_queue_full.load(std::memory_order_relaxed) +
+          (url.url->port != 0 ? service::udp_drops_on_port(url.url->port).value_or(0) : 0);
+    }
     if (!status_publisher.publish(s)) spdlog::warn("LCM: status not published");
     // While no scan flows (no LiDAR) the tracker thread is idle: ping the watchdog from here
     // only then, so that a stuck tracker with data still gets the service restarted.
@@ -262,10 +297,10 @@ int run(const config::ConfigArgs& args) {
   }
   notifier.stopping();
   ingest->stop();
-  listener.stop();
+  if (listener) listener->stop();
   pipe.stop();
   spdlog::info("stopped: {} states published", state_publisher.published());
-  return exit_code;
+  return 0;
 }
 
 }  // namespace

@@ -13,10 +13,7 @@ namespace {
 using voxel_key::pack;
 using Cell = std::array<std::int64_t, 3>;
 
-// A remembered point is nowhere the learnt scene held points in this many images: a box's top
-// seen edge-on is too sparse to be static background, but is seen again and again. A UAV passing
-// by while the model learnt leaves a voxel seen once at a far UAV's rate of returns.
-constexpr int kSparseSeenImages = 2;
+constexpr std::uint32_t kStaticPoint = 0xFFFFFFFFU;  // voxel_of_point of a static point
 
 std::int64_t cell_of(double v, double inv) {
   return static_cast<std::int64_t>(std::floor(v * inv));
@@ -107,7 +104,8 @@ core::ConfigErrors validate(const BuiltinDetectorConfig& c) {
       e.push_back(std::move(x));
     }
   };
-  prefixed(validate(c.background), "background.");
+  prefixed(core::validate(c.scene, "scene"), "");
+  core::check_range(e, "background_after_s", c.background_after_s, 0.0, 1e4);
   prefixed(validate(c.cluster), "cluster.");
   prefixed(validate(c.uav), "uav.");
   core::check_range(e, "group_voxel_m", c.group_voxel_m, 0.05, 2.0);
@@ -128,7 +126,11 @@ core::ConfigErrors validate(const BuiltinDetectorConfig& c) {
 }
 
 BuiltinDetector::BuiltinDetector(const BuiltinDetectorConfig& config)
-    : c_(config), background_(config.background), s_(std::make_unique<Scratch>()) {}
+    : c_(config), own_scene_(config.scene), s_(std::make_unique<Scratch>()) {}
+
+void BuiltinDetector::use_static_scene(const core::StaticScene* scene) {
+  scene_ = scene != nullptr ? scene : &own_scene_;
+}
 
 BuiltinDetector::~BuiltinDetector() = default;
 
@@ -179,7 +181,7 @@ bool BuiltinDetector::ground_at(const Eigen::Vector3d& p, double& ground) const 
       known = true;
     }
   if (!known && s_->have_structure) ground = s_->lowest_structure_z, known = true;
-  if (!known) known = background_.ground_below(p.x(), p.y(), ground);
+  if (!known) known = scene_->ground_below(p.x(), p.y(), ground);
   return known;
 }
 
@@ -217,10 +219,10 @@ std::optional<Rejection> BuiltinDetector::judge(const RangeImage& image, const C
     return Rejection::neighbours;
   }
   // Static clutter, once the static scene has been learnt.
-  if (background_.frozen()) {
+  if (background_ready()) {
     std::size_t static_points = 0;
     for (std::uint32_t i : members)
-      if (background_.is_background(Eigen::Vector3f(all[i].x, all[i].y, all[i].z))) ++static_points;
+      if (scene_->near_static(Eigen::Vector3f(all[i].x, all[i].y, all[i].z))) ++static_points;
     if (static_cast<double>(static_points) >
         c_.max_background_fraction * static_cast<double>(members.size())) {
       ++counters_.rejected_background;
@@ -315,8 +317,8 @@ void BuiltinDetector::check_streaks(const RangeImage& image) {
 void BuiltinDetector::remember_sparse(const RangeImage& image) {
   // The newest scans' points of the groups too small to be judged alone (and of those up to
   // twice that: a far UAV's group may reach min_points by chance and still fail), not tall, clear
-  // of the ground, and nowhere the learnt scene was seen twice. Once the background is learnt:
-  // before, a static point may not yet be known.
+  // of the ground, and nowhere the static scene saw points again and again. Once the background
+  // is learnt: before, a static point may not yet be known.
   const auto all = image.points();
   Scratch& s = *s_;
   core::TimeNs newest = sparse_until_ns_;
@@ -333,8 +335,7 @@ void BuiltinDetector::remember_sparse(const RangeImage& image) {
         // sparsely to be learnt as background.
         double ground = 0.0;
         if (ground_at(q.cast<double>(), ground) && p.z - ground < c_.min_clearance_m) continue;
-        if (!background_.seen_while_learning(q, kSparseSeenImages))
-          sparse_points_.push_back({q, p.t_ns});
+        if (!scene_->seen_repeatedly(q)) sparse_points_.push_back({q, p.t_ns});
       }
     a = b;
   }
@@ -400,7 +401,7 @@ void BuiltinDetector::learn(const RangeImage& image) {
       fresh.push_back(p);
       newest = std::max(newest, p.t_ns);
     }
-  background_.learn(fresh);
+  own_scene_.learn(fresh);
   learnt_until_ns_ = newest;
   learnt_any_ = true;
 }
@@ -414,7 +415,14 @@ void BuiltinDetector::group_voxels(const RangeImage& image) {
   s.voxel_of_point.resize(all.size());
   s.cells.clear();
   s.lowest_z.clear();
+  // Points of the learnt static scene take part in nothing: a UAV beside a wall is not joined to
+  // it, and the wall is no neighbour of it.
+  const bool subtract = c_.subtract_static && background_ready();
   for (std::size_t i = 0; i < all.size(); ++i) {
+    if (subtract && scene_->is_static(Eigen::Vector3f(all[i].x, all[i].y, all[i].z))) {
+      s.voxel_of_point[i] = kStaticPoint;
+      continue;
+    }
     const Cell c{cell_of(all[i].x, inv), cell_of(all[i].y, inv), cell_of(all[i].z, inv)};
     const auto [v, added] =
         s.voxel_of_key.insert(pack(c[0], c[1], c[2]), static_cast<std::uint32_t>(s.cells.size()));
@@ -456,7 +464,7 @@ std::optional<Detection> BuiltinDetector::detect(const RangeImage& image) {
   ++counters_.images;
   candidates_.clear();
   rejected_.clear();
-  if (!background_.frozen()) learn(image);
+  if (scene_ == &own_scene_) learn(image);
   group_voxels(image);
   Scratch& s = *s_;
   const auto all = image.points();
@@ -494,6 +502,7 @@ std::optional<Detection> BuiltinDetector::detect(const RangeImage& image) {
   }
   s.small.clear();
   for (std::uint32_t i = 0; i < all.size(); ++i) {
+    if (s.voxel_of_point[i] == kStaticPoint) continue;
     const std::uint32_t g = s.group_of_voxel[s.voxel_of_point[i]];
     if (s.small_group[g]) s.small.emplace_back(g, i);
   }
@@ -512,7 +521,7 @@ std::optional<Detection> BuiltinDetector::detect(const RangeImage& image) {
     a = b;
   }
   if (candidates_.empty() && c_.streak_tolerance_m > 0.0) check_streaks(image);
-  if (c_.sparse.window_s > 0.0 && background_.frozen()) {
+  if (c_.sparse.window_s > 0.0 && background_ready()) {
     remember_sparse(image);
     if (candidates_.empty()) check_sparse_tracks(image);
   }

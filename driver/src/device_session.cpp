@@ -42,14 +42,15 @@ struct DeviceSession::Impl {
     logic.set_host_ports(bound_data_port, bound_cmd_port, bound_data_port);
   }
 
-  // The host address towards a device: the bound address, or the one the routing table picks.
-  std::optional<Ipv4> local_ip_towards(const udp::endpoint& device) {
+  // The host address towards a device: the bound address, or the one the routing table picks
+  // (a probe socket, opened only when a handshake begins).
+  std::optional<Ipv4> local_ip_towards(const Endpoint& device) {
     if (!host_addr.is_unspecified()) return host_addr.to_bytes();
     boost::system::error_code ec;
     udp::socket probe(io);
     probe.open(udp::v4(), ec);
     if (ec) return std::nullopt;
-    probe.connect(device, ec);
+    probe.connect(udp::endpoint(asio::ip::address_v4(device.ip), device.port), ec);
     if (ec) return std::nullopt;
     const auto local = probe.local_endpoint(ec);
     if (ec || !local.address().is_v4()) return std::nullopt;
@@ -67,23 +68,25 @@ struct DeviceSession::Impl {
     }
   }
 
+  // Broadcasts as the data: every datagram waiting read in batches. Anyone may send to this
+  // port; a stranger's datagram costs one decode, nothing more.
   void read_broadcast() {
-    broadcast_socket.async_receive_from(
-        asio::buffer(broadcast_buf), broadcast_from,
-        [this](boost::system::error_code ec, std::size_t n) {
-          if (ec == asio::error::operation_aborted || !broadcast_socket.is_open()) return;
-          if (!ec) {
-            const auto local = local_ip_towards(broadcast_from);
-            {
+    broadcast_socket.async_wait(udp::socket::wait_read, [this](boost::system::error_code ec) {
+      if (ec == asio::error::operation_aborted || !broadcast_socket.is_open()) return;
+      if (!ec) {
+        bool have_events = false;
+        broadcast_batch.drain(
+            broadcast_socket.native_handle(),
+            [this, &have_events](std::span<const std::uint8_t> datagram, const Endpoint& from) {
               const std::lock_guard lock(mutex);
-              logic.on_broadcast_datagram(SteadyClock::now(), detail::from_asio(broadcast_from),
-                                          std::span<const std::uint8_t>(broadcast_buf.data(), n),
-                                          local, cmd_sink);
-            }
-            flush_events();
-          }
-          read_broadcast();
-        });
+              logic.on_broadcast_datagram(SteadyClock::now(), from, datagram, local_ip_of,
+                                          cmd_sink);
+              have_events = have_events || logic.has_events();
+            });
+        if (have_events) flush_events();
+      }
+      read_broadcast();
+    });
   }
 
   void read_command() {
@@ -158,12 +161,14 @@ struct DeviceSession::Impl {
   asio::steady_timer timer;
   detail::SocketSink cmd_sink;
   asio::ip::address_v4 host_addr;
+  const SessionLogic::LocalAddressOf local_ip_of = [this](const Endpoint& device) {
+    return local_ip_towards(device);
+  };
   std::array<core::Point, kMaxPointsPerPacket> own_points{};
   std::span<core::Point> points;
-  std::array<std::uint8_t, 2048> broadcast_buf{};
   std::array<std::uint8_t, 2048> cmd_buf{};
   detail::DatagramBatch data_batch;
-  udp::endpoint broadcast_from;
+  detail::DatagramBatch broadcast_batch;
   udp::endpoint cmd_from;
   mutable std::mutex mutex;
   SessionLogic logic;

@@ -1,15 +1,11 @@
 #include "uavtrack/driver/session_logic.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <utility>
 
 namespace uavtrack::driver {
 
 namespace {
-
-constexpr std::int64_t kClockResetNs = 500'000'000;  // a jump back this large: the clock restarted
-constexpr double kGapFactor = 1.8;                   // gap threshold in nominal packet intervals
 
 std::string hex_word(std::uint32_t word) {
   char text[16];
@@ -86,6 +82,8 @@ std::string_view to_string(SessionEvent::Kind kind) {
       return "reconnected";
     case K::device_restarted:
       return "device_restarted";
+    case K::foreign_broadcast:
+      return "foreign_broadcast";
     case K::command_failed:
       return "command_failed";
     case K::status_changed:
@@ -148,10 +146,18 @@ bool SessionLogic::matches(const BroadcastMessage& message, const Endpoint& from
 void SessionLogic::on_broadcast_datagram(SteadyTime now, const Endpoint& from,
                                          std::span<const std::uint8_t> datagram,
                                          std::optional<Ipv4> local_ip, DatagramSink& out) {
+  on_broadcast_datagram(
+      now, from, datagram, [local_ip](const Endpoint&) { return local_ip; }, out);
+}
+
+void SessionLogic::on_broadcast_datagram(SteadyTime now, const Endpoint& from,
+                                         std::span<const std::uint8_t> datagram,
+                                         const LocalAddressOf& local_ip_of, DatagramSink& out) {
   const auto frame = decode_control_frame(datagram);
   if (!frame) return;
   const auto message = decode_as<BroadcastMessage>(*frame);
   if (!message || !matches(*message, from)) return;
+  if (from_elsewhere(*message, from)) return;
 
   switch (state_) {
     case SessionState::searching:
@@ -170,16 +176,34 @@ void SessionLogic::on_broadcast_datagram(SteadyTime now, const Endpoint& from,
            "device " + std::string(message->code()) + " broadcasts again: new handshake");
       break;
   }
-  begin_handshake(now, *message, from, local_ip, out);
+  begin_handshake(now, *message, from, local_ip_of, out);
+}
+
+bool SessionLogic::from_elsewhere(const BroadcastMessage& message, const Endpoint& from) {
+  if (!device_ || !handshake_done_ || message.code() != device_->broadcast_code ||
+      from == device_->broadcast_source)
+    return false;
+  // The device itself fell silent past its timeout: it may have come back at a new address.
+  if (state_ == SessionState::lost || state_ == SessionState::searching) return false;
+  ++stats_.foreign_broadcasts;
+  if (!foreign_broadcast_reported_) {
+    foreign_broadcast_reported_ = true;
+    emit(SessionEvent::Kind::foreign_broadcast,
+         "broadcast with the code of device " + device_->broadcast_code + " from " +
+             to_string(from) + " ignored: the device answers at " +
+             to_string(device_->broadcast_source) + " (further ones are counted, not reported)");
+  }
+  return true;
 }
 
 void SessionLogic::begin_handshake(SteadyTime now, const BroadcastMessage& message,
-                                   const Endpoint& from, std::optional<Ipv4> local_ip,
+                                   const Endpoint& from, const LocalAddressOf& local_ip_of,
                                    DatagramSink& out) {
-  const std::optional<Ipv4> host = config_.host_ip ? config_.host_ip : local_ip;
+  const std::optional<Ipv4> host = config_.host_ip ? config_.host_ip : local_ip_of(from);
   DeviceInfo info;
   info.broadcast_code = std::string(message.code());
   info.type = message.device_type;
+  info.broadcast_source = from;
   info.command_endpoint = {from.ip,
                            config_.device_cmd_port != 0 ? config_.device_cmd_port : from.port};
   info.host_ip = host;
@@ -196,8 +220,9 @@ void SessionLogic::begin_handshake(SteadyTime now, const BroadcastMessage& messa
   if (recovering_) recovery_rehandshake_ = true;
   handshake_done_ = false;
   pending_.reset();
-  last_packet_time_.reset();
-  gap_missing_ = 0;
+  point_source_port_.reset();
+  imu_source_port_.reset();
+  foreign_broadcast_reported_ = false;
   state_ = SessionState::connecting;
   emit(SessionEvent::Kind::device_found, std::string(to_string(device_->type)) + " " +
                                              device_->broadcast_code + " at " + to_string(from.ip) +
@@ -277,7 +302,13 @@ void SessionLogic::advance(SteadyTime now, Step after, DatagramSink& out) {
 
 void SessionLogic::on_command_datagram(SteadyTime now, const Endpoint& from,
                                        std::span<const std::uint8_t> datagram, DatagramSink& out) {
-  if (!device_ || from.ip != device_->command_endpoint.ip) return;
+  if (!device_) return;
+  // ACKs and pushes come from the device's command socket, which its broadcasts left from.
+  if (from.ip != device_->broadcast_source.ip || (from.port != device_->broadcast_source.port &&
+                                                  from.port != device_->command_endpoint.port)) {
+    ++stats_.foreign_control;
+    return;
+  }
   const auto frame = decode_control_frame(datagram);
   if (!frame) return;
   if (frame->cmd_type == CmdType::ack) {
@@ -507,13 +538,24 @@ DataResult SessionLogic::on_data_datagram(SteadyTime now, const Endpoint& from,
                                           std::span<const std::uint8_t> datagram,
                                           std::span<core::Point> points) {
   DataResult r;
-  if (!device_ || from.ip != device_->command_endpoint.ip) {
+  r.verdict = DataVerdict::foreign;
+  if (!device_) {
     ++stats_.foreign_datagrams;
-    r.verdict = DataVerdict::foreign;
+    ++stats_.foreign_no_device;
+    return r;
+  }
+  if (from.ip != device_->command_endpoint.ip) {
+    ++stats_.foreign_datagrams;
+    ++stats_.foreign_other_address;
+    return r;
+  }
+  const auto header = decode_packet_header(datagram);
+  if (!from_device_data_port(from, header && header->data_type == DataType::imu)) {
+    ++stats_.foreign_datagrams;
+    ++stats_.foreign_other_port;
     return r;
   }
   r.verdict = DataVerdict::malformed;
-  const auto header = decode_packet_header(datagram);
   if (!header) {
     ++stats_.malformed_datagrams;
     return r;
@@ -524,6 +566,7 @@ DataResult SessionLogic::on_data_datagram(SteadyTime now, const Endpoint& from,
       ++stats_.malformed_datagrams;
       return r;
     }
+    if (!imu_source_port_) imu_source_port_ = from.port;
     ++stats_.imu_packets;
     r.verdict = DataVerdict::imu;
     r.imu = *imu;
@@ -534,6 +577,7 @@ DataResult SessionLogic::on_data_datagram(SteadyTime now, const Endpoint& from,
     ++stats_.malformed_datagrams;
     return r;
   }
+  if (!point_source_port_) point_source_port_ = from.port;
   ++stats_.point_packets;
   stats_.points += packet->point_count;
   for (std::size_t i = 0; i < packet->point_count; ++i) {
@@ -542,57 +586,16 @@ DataResult SessionLogic::on_data_datagram(SteadyTime now, const Endpoint& from,
   last_data_ = now;
   timestamp_type_ = packet->header.timestamp_type;
   update_status(packet->header.status_code);
-  track_time(*packet);
   r.verdict = DataVerdict::points;
   r.points = *packet;
   return r;
 }
 
-void SessionLogic::track_time(const PointPacket& packet) {
-  const PacketLayout& layout = layout_of(packet.header.data_type);
-  const std::int64_t nominal =
-      static_cast<std::int64_t>(layout.records_per_packet) * layout.record_interval_ns;
-  const std::int64_t span =
-      static_cast<std::int64_t>(packet.record_count) * layout.record_interval_ns;
-  if (!last_packet_time_) {
-    last_packet_time_ = packet.time_ns;
-    last_packet_span_ns_ = span;
-    return;
-  }
-  const std::int64_t delta = packet.time_ns - *last_packet_time_;
-  if (delta < -kClockResetNs) {
-    ++stats_.clock_resets;
-    gap_missing_ = 0;
-    last_packet_time_ = packet.time_ns;
-    last_packet_span_ns_ = span;
-    return;
-  }
-  if (delta == 0) {
-    ++stats_.duplicate_packets;
-    return;
-  }
-  if (delta < 0) {
-    ++stats_.out_of_order_packets;
-    // A late packet inside the last gap was not missing after all.
-    if (gap_missing_ > 0 && packet.time_ns > gap_begin_ns_ && packet.time_ns < gap_end_ns_) {
-      --gap_missing_;
-      --stats_.missing_packets;
-      if (gap_missing_ == 0) --stats_.timestamp_gaps;
-    }
-    return;
-  }
-  if (nominal > 0 && static_cast<double>(delta) > kGapFactor * static_cast<double>(nominal)) {
-    const double missing = std::round(static_cast<double>(delta - last_packet_span_ns_) /
-                                      static_cast<double>(nominal));
-    const auto count = static_cast<std::uint64_t>(missing < 1.0 ? 1.0 : missing);
-    ++stats_.timestamp_gaps;
-    stats_.missing_packets += count;
-    gap_begin_ns_ = *last_packet_time_;
-    gap_end_ns_ = packet.time_ns;
-    gap_missing_ = count;
-  }
-  last_packet_time_ = packet.time_ns;
-  last_packet_span_ns_ = span;
+// The device sends each kind of data from one socket: once a packet of that kind has come, only
+// that source port is the device's. (Which port a Horizon uses is not documented.)
+bool SessionLogic::from_device_data_port(const Endpoint& from, bool imu) const {
+  const std::optional<std::uint16_t>& bound = imu ? imu_source_port_ : point_source_port_;
+  return !bound || *bound == from.port;
 }
 
 SessionSnapshot SessionLogic::snapshot() const {

@@ -1,1 +1,1 @@
-uavtrack_add_test(bench_pipeline test_pipeline_bench.cpp LIBS uavtrack_pipeline_bench)
+uavtrack_add_test(bench_pipeline test_pipeline_bench.cpp SERIAL LIBS uavtrack_pipeline_bench)

@@ -1,4 +1,4 @@
-// `uavtrack bench pipeline` in short: the live path from an emulated Horizon to LCM produces
+// `uavtrack-bench pipeline` in short: the live path from an emulated Horizon to LCM produces
 // states and figures that are numbers (never timing bounds: those are printed, not asserted).
 
 #include <catch2/catch.hpp>

@@ -11,3 +11,7 @@ uavtrack_add_test(service_unit_security test_unit_security.cpp)
 target_compile_definitions(service_unit_security PRIVATE
   UAVTRACK_UNIT_FILE="${PROJECT_SOURCE_DIR}/systemd/uavtrack.service"
   UAVTRACK_SYSUSERS_FILE="${PROJECT_SOURCE_DIR}/systemd/uavtrack.sysusers")
+
+uavtrack_add_test(config_lcm_url test_lcm_url.cpp LIBS uavtrack_config)
+uavtrack_add_test(config_log_throttle test_log_throttle.cpp LIBS uavtrack_config)
+uavtrack_add_test(service_udp_sockets test_udp_sockets.cpp LIBS uavtrack_service)

@@ -160,7 +160,7 @@ TEST_CASE("a wrong type names the file, line, key and expected form") {
   SECTION("an unknown word for a choice") {
     const ConfigIssue e = only_error(parse_config("tracker:\n  model: ukf\n", "c.yaml"));
     CHECK(e.key == "tracker.model");
-    CHECK(e.expected == "one of ekf_ctrv, kf_cv");
+    CHECK(e.expected == "one of imm, ekf_ctrv, kf_cv");
     CHECK(e.got == "'ukf'");
   }
   SECTION("a number for a boolean") {
@@ -216,11 +216,7 @@ TEST_CASE("an out-of-range value names the file, line, key and range (core's val
     CHECK(e.key == "tracker.weighting.gamma_per_s");
     CHECK(e.expected == "a number in [0, 1000]");
   }
-  SECTION("a NaN") {
-    const ConfigIssue e = only_error(parse_config("tracker:\n  search_sigma: .nan\n", "d.yaml"));
-    CHECK(e.key == "tracker.search_sigma");
-    CHECK(e.expected == "a number in [0, 10]");
-  }
+
   SECTION("a scan period of a second and a half") {
     const ConfigIssue e = only_error(parse_config("scan:\n  period_s: 1.5\n", "d.yaml"));
     CHECK(e.key == "scan.period_s");
@@ -246,6 +242,62 @@ TEST_CASE("an out-of-range value names the file, line, key and range (core's val
   }
 }
 
+TEST_CASE("a NaN or an infinity is named as such") {
+  SECTION("a NaN") {
+    const ConfigIssue e = only_error(parse_config("tracker:\n  search_sigma: .nan\n", "d.yaml"));
+    CHECK(e.key == "tracker.search_sigma");
+    CHECK(e.expected == "a number");
+    CHECK(e.got == "'.nan' (not a finite number)");
+  }
+  SECTION("an infinite scan period") {
+    const ConfigIssue e = only_error(parse_config("scan:\n  period_s: -.inf\n", "d.yaml"));
+    CHECK(e.key == "scan.period_s");
+    CHECK(e.got == "'-.inf' (not a finite number)");
+  }
+  SECTION("a NaN in a position") {
+    const ConfigIssue e =
+        only_error(parse_config("track:\n  start_velocity: [1, .NaN, 2]\n", "d.yaml"));
+    CHECK(e.key == "track.start_velocity");
+    CHECK(e.got == "a list of 3 with '.NaN' (not a finite number)");
+  }
+}
+
+TEST_CASE("the LCM URL is checked the way liblcm reads it") {
+  SECTION("a port beyond 65535") {
+    const ConfigIssue e =
+        only_error(parse_config("lcm:\n  url: udpm://239.255.76.67:99999?ttl=0\n", "u.yaml"));
+    CHECK(e.origin.line == 2);
+    CHECK(e.key == "lcm.url");
+    CHECK_THAT(e.expected, Catch::StartsWith("an LCM URL"));
+    CHECK(e.got == "'udpm://239.255.76.67:99999?ttl=0' (port '99999' is not in 1-65535)");
+  }
+  SECTION("an unknown provider") {
+    const ConfigIssue e = only_error(parse_config("lcm:\n  url: tcp://10.0.0.1:7667\n", "u.yaml"));
+    CHECK_THAT(e.got, Catch::Contains("unknown provider 'tcp'"));
+  }
+  SECTION("not a URL") {
+    const ConfigIssue e = only_error(parse_config("lcm:\n  url: multicast\n", "u.yaml"));
+    CHECK_THAT(e.got, Catch::Contains("no provider"));
+  }
+  SECTION("commands switched off") {
+    const LoadResult r = parse_config("lcm:\n  accept_commands: false\n", "u.yaml");
+    REQUIRE(r.ok());
+    CHECK_FALSE(r.config.lcm.accept_commands);
+  }
+}
+
+TEST_CASE("a directory or a device as the configuration file is refused") {
+  char name[] = "/tmp/uavtrack-config-dir-XXXXXX";
+  REQUIRE(mkdtemp(name) != nullptr);
+  const std::string dir = name;
+  const LoadResult r = load_config(dir);
+  ::rmdir(dir.c_str());
+  CHECK(only_error(r).got == "a directory");
+  const LoadResult null = load_config("/dev/null");
+  CHECK(only_error(null).got == "not a regular file");
+  CHECK(check_config("/dev/null") == 1);
+}
+
 TEST_CASE("every error is reported, in file order") {
   const LoadResult r = parse_config(
       "tracker:\n  model: ukf\n  bogus: 1\nlcm:\n  state_channel: \"has space\"\n", "e.yaml");
@@ -261,6 +313,14 @@ TEST_CASE("malformed YAML names the line") {
   CHECK(e.origin.source == "f.yaml");
   CHECK(e.origin.line >= 2);
   CHECK(e.expected == "valid YAML");
+}
+
+TEST_CASE("nesting deeper than the YAML parser takes is named as such") {
+  const std::string deep = "tracker:\n  model: " + std::string(5000, '[') + std::string(5000, ']');
+  const ConfigIssue e = only_error(parse_config(deep, "n.yaml"));
+  CHECK(e.origin.line == 2);
+  CHECK(e.expected == "valid YAML");
+  CHECK_THAT(e.got, Catch::StartsWith("nesting too deep"));
 }
 
 TEST_CASE("duplicate keys are refused") {

@@ -63,13 +63,15 @@ synthetic::StreamConfig scene(std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("dual EKF keeps a 5 m/s circle with clutter near the path within 5 cm RMSE") {
+TEST_CASE("dual EKF and IMM keep a 5 m/s circle with clutter near the path within 5 cm RMSE") {
   auto config = scene(11);
   // Clutter blobs 0.7 m outside the circle, where a loose search would pick them up.
   for (double a = 0.0; a < 6.28; a += 0.8)
     config.clutter.emplace_back(9.0 + 5.7 * std::cos(a), 5.7 * std::sin(a), 1.5);
   synthetic::SyntheticStream stream(config, synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0));
-  DualTracker tracker(DualTrackerConfig{});
+  DualTrackerConfig c;
+  c.model = GENERATE(MotionModel::ekf_ctrv, MotionModel::imm);
+  DualTracker tracker(synthetic::tracker_config_for(config, c));
   const RunResult r = run(tracker, stream, 8.0);
   INFO("rmse " << r.rmse_m << " max " << r.max_error_m);
   CHECK(r.lost_scans == 0);
@@ -81,7 +83,7 @@ TEST_CASE("dual KF keeps a 5 m/s circle within 5 cm RMSE") {
   synthetic::SyntheticStream stream(scene(12), synthetic::circle({9.0, 0.0, 1.5}, 5.0, 5.0));
   DualTrackerConfig c;
   c.model = MotionModel::kf_cv;
-  DualTracker tracker(c);
+  DualTracker tracker(synthetic::tracker_config_for(scene(12), c));
   const RunResult r = run(tracker, stream, 8.0);
   INFO("rmse " << r.rmse_m << " max " << r.max_error_m);
   CHECK(r.lost_scans == 0);
@@ -91,12 +93,12 @@ TEST_CASE("dual KF keeps a 5 m/s circle within 5 cm RMSE") {
 TEST_CASE("dual trackers keep a straight 8 m/s pass with clutter within 5 cm RMSE") {
   auto config = scene(13);
   for (double y = -8.0; y <= 8.0; y += 2.0) config.clutter.emplace_back(8.8, y, 2.0);
-  const auto model = GENERATE(MotionModel::kf_cv, MotionModel::ekf_ctrv);
+  const auto model = GENERATE(MotionModel::kf_cv, MotionModel::ekf_ctrv, MotionModel::imm);
   synthetic::SyntheticStream stream(config,
                                     synthetic::straight({8.0, -10.0, 2.0}, {0.0, 8.0, 0.0}));
   DualTrackerConfig c;
   c.model = model;
-  DualTracker tracker(c);
+  DualTracker tracker(synthetic::tracker_config_for(config, c));
   // Started with the pass's speed, as an operator's command or the detector would give it.
   tracker.start(stream.truth_at(0.0), {0.0, 8.0, 0.0});
   const RunResult r = run(tracker, stream, 2.5, 0.1);
@@ -108,11 +110,12 @@ TEST_CASE("dual trackers keep a straight 8 m/s pass with clutter within 5 cm RMS
 TEST_CASE("with 0.5 s of missing points the tracker coasts and recovers") {
   auto config = scene(14);
   config.hidden = {{3.0, 3.5}};
-  const auto model = GENERATE(MotionModel::kf_cv, MotionModel::ekf_ctrv);
+  const auto model = GENERATE(MotionModel::kf_cv, MotionModel::ekf_ctrv, MotionModel::imm);
   synthetic::SyntheticStream stream(config, synthetic::circle({12.0, 0.0, 2.0}, 10.0, 5.0));
   DualTrackerConfig c;
   c.model = model;
-  DualTracker tracker(c);
+  c.lifecycle = core::Lifecycle::fixed;
+  DualTracker tracker(synthetic::tracker_config_for(config, c));
   const RunResult r = run(tracker, stream, 6.0, 0.3, 3.5);
   INFO("model " << static_cast<int>(model) << " rmse " << r.rmse_m << " after gap max "
                 << r.max_error_after_gap_m);
@@ -127,12 +130,14 @@ TEST_CASE("no points for longer than lost_after_s: the track is lost, then resta
   synthetic::SyntheticStream stream(config, synthetic::straight({10.0, 0.0, 2.0}, {0.0, 1.0, 0.0}));
   DualTrackerConfig c;
   c.lost_after_s = 0.5;
-  DualTracker tracker(c);
+  c.lifecycle = core::Lifecycle::fixed;
+  DualTracker tracker(synthetic::tracker_config_for(config, c));
   const RunResult r = run(tracker, stream, 2.0);
   // Lost after 1.0 s + 0.5 s of coasting + the dense window's last points.
   CHECK(r.lost_scans > 30);
   CHECK(r.lost_scans < 50);
   CHECK(tracker.counters().tracks_lost == 1);
+  CHECK(tracker.counters().lost_no_points == 1);
   const auto points = stream.next_scan();
   CHECK(tracker.step({stream.scan_time_ns(), points}).status == TrackStatus::lost);
   REQUIRE(tracker.start(stream.truth_at(2.0)));
@@ -143,7 +148,7 @@ TEST_CASE("the constant-window baselines track a slow pass") {
   const int scans = GENERATE(2, 5, 10, 20, 50);
   synthetic::SyntheticStream stream(scene(16),
                                     synthetic::straight({10.0, -2.0, 2.0}, {0.0, 1.0, 0.0}));
-  DualTracker tracker(core::baseline_config(scans));
+  DualTracker tracker(synthetic::tracker_config_for(scene(16), core::baseline_config(scans)));
   const RunResult r = run(tracker, stream, 3.0, 0.6);
   INFO("window " << scans << " rmse " << r.rmse_m);
   CHECK(r.lost_scans == 0);
@@ -154,7 +159,7 @@ TEST_CASE("bad input: invalid points are counted, empty and old scans handled, n
   auto config = scene(17);
   config.invalid_fraction = 0.2;
   synthetic::SyntheticStream stream(config, synthetic::straight({10.0, 0.0, 2.0}, {0.0, 1.0, 0.0}));
-  DualTracker tracker(DualTrackerConfig{});
+  DualTracker tracker(synthetic::tracker_config_for(config));
   tracker.start(stream.truth_at(0.0));
   core::TimeNs last = 0;
   for (int i = 0; i < 50; ++i) {
@@ -204,7 +209,7 @@ TEST_CASE("configuration out of range is rejected with the parameter's name and 
 TEST_CASE("windows adapt: AST shortens for a fast UAV, ADT lengthens with distance") {
   auto config = scene(18);
   synthetic::SyntheticStream fast(config, synthetic::straight({6.0, -10.0, 2.0}, {0.0, 8.0, 0.0}));
-  DualTracker tracker(DualTrackerConfig{});
+  DualTracker tracker(synthetic::tracker_config_for(config));
   tracker.start(fast.truth_at(0.0), {0.0, 8.0, 0.0});
   core::TrackState s;
   for (int i = 0; i < 100; ++i) {
@@ -214,7 +219,7 @@ TEST_CASE("windows adapt: AST shortens for a fast UAV, ADT lengthens with distan
   CHECK(s.ast.window_scans <= 3);  // 0.5 * 0.4 m / (8 m/s * 10 ms) = 2.5 scans
   CHECK(s.adt.window_scans == 10);
   synthetic::SyntheticStream far(config, synthetic::straight({30.0, 0.0, 2.0}, {0.0, 0.2, 0.0}));
-  DualTracker far_tracker(DualTrackerConfig{});
+  DualTracker far_tracker(synthetic::tracker_config_for(config));
   far_tracker.start(far.truth_at(0.0));
   for (int i = 0; i < 100; ++i) {
     const auto pts = far.next_scan();
@@ -229,7 +234,7 @@ TEST_CASE("windows adapt: AST shortens for a fast UAV, ADT lengthens with distan
 TEST_CASE("a restarted sensor clock empties the window and the track goes on") {
   synthetic::SyntheticStream before(scene(19),
                                     synthetic::straight({10.0, 0.0, 2.0}, {0.0, 1.0, 0.0}));
-  DualTracker tracker(DualTrackerConfig{});
+  DualTracker tracker(synthetic::tracker_config_for(scene(19)));
   tracker.start(before.truth_at(0.0));
   core::TrackState s;
   for (int i = 0; i < 100; ++i) {
@@ -254,7 +259,7 @@ TEST_CASE("a restarted sensor clock empties the window and the track goes on") {
   CHECK(tracker.step({after.scan_time_ns() - 5'000'000, {}}).scan_rejected);
 }
 
-TEST_CASE("EKF started in a hover keeps a fast straight pass that follows it straight") {
+TEST_CASE("EKF and IMM started in a hover keep a fast straight pass that follows it straight") {
   // 0.5 s at rest, then 4.5 m/s^2 along +y to 9 m/s: the heading is unknown until the UAV moves,
   // so CTRV must not take over from a heading guessed out of the noise of a hover.
   auto config = scene(21);
@@ -266,7 +271,9 @@ TEST_CASE("EKF started in a hover keeps a fast straight pass that follows it str
     return Eigen::Vector3d(start.x(), start.y() + y, start.z());
   };
   synthetic::SyntheticStream stream(config, pass);
-  DualTracker tracker(DualTrackerConfig{});
+  DualTrackerConfig c;
+  c.model = GENERATE(MotionModel::ekf_ctrv, MotionModel::imm);
+  DualTracker tracker(synthetic::tracker_config_for(config, c));
   const RunResult r = run(tracker, stream, 3.0);
   INFO("rmse " << r.rmse_m << " max " << r.max_error_m);
   CHECK(r.lost_scans == 0);

@@ -75,3 +75,38 @@ TEST_CASE("estimates outside the truth's span are not matched, a non-finite one 
   e = evaluate(est, truth);
   CHECK(e.diverged);
 }
+
+TEST_CASE("the error splits along the line of sight: radial, horizontal-tangential, vertical") {
+  // The UAV 10 m ahead and 10 m to the left, at the sensor's height; the estimate 5 cm short of
+  // it along the line of sight, 2 cm to the left of the line and 1 cm high.
+  const Eigen::Vector3d radial = Eigen::Vector3d(1, 1, 0).normalized();
+  const Eigen::Vector3d left = Eigen::Vector3d(-1, 1, 0).normalized();
+  const Eigen::Vector3d p(10, 10, 0);
+  const std::vector<TimedPosition> truth = {{0, p}, {100 * kMs, p}};
+  std::vector<TimedPosition> est;
+  for (int i = 0; i < 10; ++i) {
+    const double sign = i % 2 == 0 ? 1.0 : -1.0;  // the vertical error alternates: mean 0
+    est.push_back(
+        {i * 10 * kMs, p - 0.05 * radial + 0.02 * left + sign * 0.01 * Eigen::Vector3d::UnitZ()});
+  }
+  const TrackError e = evaluate(est, truth);
+  CHECK(e.components.mean.x() == Approx(-0.05));
+  CHECK(e.components.mean.y() == Approx(0.02));
+  CHECK(e.components.mean.z() == Approx(0.0).margin(1e-12));
+  CHECK(e.components.rms.x() == Approx(0.05));
+  CHECK(e.components.rms.y() == Approx(0.02));
+  CHECK(e.components.rms.z() == Approx(0.01));
+  CHECK(e.components.rms.norm() == Approx(e.rmse_m));
+}
+
+TEST_CASE("line-of-sight axes are orthonormal, also straight above the sensor") {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(5, -3, 2), Eigen::Vector3d(0, 0, 7),
+                                   Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-4, 0, -1)}) {
+    INFO(p.transpose());
+    const Eigen::Matrix3d a = line_of_sight_axes(p);
+    CHECK((a * a.transpose()).isApprox(Eigen::Matrix3d::Identity()));
+    CHECK(a.determinant() == Approx(1.0));
+    if (p.norm() > 0) CHECK(a.row(0).transpose().isApprox(p.normalized()));
+    CHECK(a(1, 2) == Approx(0.0).margin(1e-12));  // tangential is horizontal
+  }
+}

@@ -17,6 +17,14 @@ bool names(const ConfigErrors& e, const std::string& parameter) {
   return false;
 }
 
+// The parameters the hand-computed cases below use (N4 = 40, the speed term alone).
+WindowPolicyConfig policy() {
+  WindowPolicyConfig c;
+  c.points_at_4m = 40.0;
+  c.hold_min_points = false;
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("points_at_distance is 16 N4 / d^2 (Eq. 5)") {
@@ -27,7 +35,7 @@ TEST_CASE("points_at_distance is 16 N4 / d^2 (Eq. 5)") {
 }
 
 TEST_CASE("max_distance is 4 sqrt(I_max N4 / N_min) (Eq. 6)") {
-  const WindowPolicyConfig c;                                     // N4 = 40, N_min = 4
+  const WindowPolicyConfig c = policy();                          // N4 = 40, N_min = 4
   CHECK(max_distance(c, {1, 5}) == Approx(28.284271247461902));   // 4 sqrt(5 * 40 / 4) = 4 sqrt 50
   CHECK(max_distance(c, {10, 50}) == Approx(89.44271909999159));  // 4 sqrt(500)
   WindowPolicyConfig d;
@@ -51,7 +59,7 @@ TEST_CASE("distance_window is linear from I_min at 0 to I_max at d_max (Eq. 4)")
 }
 
 TEST_CASE("speed_window bounds the motion blur") {
-  const WindowPolicyConfig c;  // blur 0.5 of 0.4 m over scans of 10 ms
+  const WindowPolicyConfig c = policy();  // blur 0.5 of 0.4 m over scans of 10 ms
   // I = 0.5 * 0.4 / (v * 0.01) = 20 / v
   CHECK(speed_window(c, 2.0) == Approx(10.0));
   CHECK(speed_window(c, 1.0) == Approx(20.0));
@@ -64,7 +72,7 @@ TEST_CASE("speed_window bounds the motion blur") {
 }
 
 TEST_CASE("window_length clamps, rounds and takes the smaller term") {
-  const WindowPolicyConfig c;
+  const WindowPolicyConfig c = policy();
   const WindowRange r{10, 50};
   const double d_max = max_distance(c, r);  // 89.4427
   SECTION("distance only (standing target)") {
@@ -85,6 +93,23 @@ TEST_CASE("window_length clamps, rounds and takes the smaller term") {
     CHECK(window_length(c, r, d_max / 2.0, 0.5) == 30);    // min(30, 40)
     CHECK(window_length(c, r, d_max / 2.0, 100.0) == 10);  // floor(0.2) = 0, raised to I_min
     CHECK(window_length(c, r, d_max, 1.0) == 20);          // min(50, 20)
+  }
+  SECTION("hold_min_points: the speed term keeps the scans that hold N_min expected points") {
+    WindowPolicyConfig h = c;
+    h.hold_min_points = true;
+    // At d_max / 2 = 44.7 m, Eq. 5 gives 16 * 40 / 2000 = 0.32 points per scan: 13 scans hold 4.
+    CHECK(scans_for_min_points(h, d_max / 2.0) == Approx(13.0));
+    CHECK(window_length(h, r, d_max / 2.0, 100.0) == 13);  // speed bound 0, raised to 13
+    CHECK(window_length(h, r, d_max / 2.0, 1.0) == 20);    // the speed bound 20 holds enough
+    CHECK(window_length(h, r, d_max, 1.0) == 50);          // 0.08 points per scan: all 50, not 20
+    // Near, one scan holds 4 points: the usual min(Eq. 4 = 11.8, 13.3) stands.
+    CHECK(scans_for_min_points(h, 4.0) == Approx(1.0));
+    CHECK(window_length(h, r, 4.0, 1.5) == 12);
+    // Up to d_max the scans needed, I_max (d / d_max)^2, stay below Eq. 4's linear I(d).
+    for (double f = 0.1; f <= 1.0; f += 0.1)
+      CHECK(scans_for_min_points(h, f * d_max) <= distance_window(r, f * d_max, d_max) + 1.0);
+    // Standing still, the speed term is not involved.
+    CHECK(window_length(h, r, d_max / 2.0, 0.0) == 30);
   }
   SECTION("speed_term = false is the paper's distance-only window") {
     WindowPolicyConfig d = c;

@@ -1,7 +1,23 @@
 # The real `uavtrack` program as child processes: the tests need its path and a fresh build of it.
 foreach(name daemon_lcm daemon_reconnect)
-  uavtrack_add_test(${name} test_${name}.cpp
+  uavtrack_add_test(${name} test_${name}.cpp SERIAL
                     LIBS uavtrack_lcm uavtrack_pipeline uavtrack_synthetic_capture)
   target_compile_definitions(${name} PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>")
   add_dependencies(${name} uavtrack)
 endforeach()
+
+# Untrusted input, end to end: forged and corrupted timestamps, spoofed broadcasts and foreign
+# senders, honest counters, signals, a full disk under `record`, configurations `run` refuses.
+foreach(name daemon_timestamps daemon_spoofing daemon_counters daemon_signals record_full_disk
+             daemon_check_config)
+  uavtrack_add_test(${name} test_${name}.cpp SERIAL
+                    LIBS uavtrack_lcm uavtrack_pipeline uavtrack_synthetic_capture uavtrack_service)
+  target_compile_definitions(${name} PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>")
+  add_dependencies(${name} uavtrack)
+endforeach()
+
+# The shipped program against the benchmarks' own.
+uavtrack_add_test(shipped_binary test_shipped_binary.cpp)
+target_compile_definitions(shipped_binary PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>"
+                                                  UAVTRACK_BENCH_BINARY="$<TARGET_FILE:uavtrack-bench>")
+add_dependencies(shipped_binary uavtrack uavtrack-bench)

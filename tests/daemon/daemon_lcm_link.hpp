@@ -3,6 +3,7 @@
 // it arrived, and commands sent.
 
 #include <chrono>
+#include <cstdint>
 #include <lcm/lcm-cpp.hpp>
 #include <string>
 #include <uavtrack/track_command_t.hpp>
@@ -40,6 +41,10 @@ class DaemonLcmLink {
   }
 
   void send(const track_command_t& c) { lcm_.publish("UAVTRACK_CMD", &c); }
+  // Any bytes on the command channel, as any host on the multicast group can send them.
+  void send_raw(const std::vector<std::uint8_t>& bytes) {
+    lcm_.publish("UAVTRACK_CMD", bytes.data(), static_cast<unsigned>(bytes.size()));
+  }
 
   std::vector<track_state_t> states;
   std::vector<Clock::time_point> state_arrivals;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <random>
 
 #include "daemon_lcm_link.hpp"
 #include "daemon_process.hpp"
@@ -104,6 +105,34 @@ TEST_CASE("the daemon tracks an emulated flight, obeys and refuses commands, sto
   CHECK(refused.tracks_started == 1);
   CHECK(refused.init_mode == track_command_t::INIT_POSITION);
   for (std::size_t i = refused_from; i < link.states.size(); ++i) CHECK(tracking(link.states[i]));
+
+  // Bytes that any host on the group can send: the 28-byte packets whose source length (0 or
+  // 0xFFFFFFFF) made lcm-gen's decoder throw and abort the daemon, then random payloads behind the
+  // command type's fingerprint. Each is refused and counted; the states go on.
+  std::vector<std::uint8_t> crash(static_cast<std::size_t>(command(2).getEncodedSize()));
+  command(2).encode(crash.data(), 0, static_cast<int>(crash.size()));
+  crash.resize(28);
+  std::int64_t hostile = 0;
+  for (const std::uint8_t length_byte : {std::uint8_t{0x00}, std::uint8_t{0xFF}}) {
+    for (std::size_t i = 16; i < 20; ++i) crash[i] = length_byte;
+    link.send_raw(crash);
+    ++hostile;
+  }
+  std::mt19937 rng(14);
+  std::uniform_int_distribution<int> byte(0, 255), size(8, 120);
+  for (int i = 0; i < 1000; ++i) {
+    std::vector<std::uint8_t> b(static_cast<std::size_t>(size(rng)));
+    for (auto& x : b) x = static_cast<std::uint8_t>(byte(rng));
+    std::copy(crash.begin(), crash.begin() + 8, b.begin());
+    link.send_raw(b);
+    ++hostile;
+    if (i % 50 == 49) link.pump_for(20ms);  // the daemon's command queue holds 100 messages
+  }
+  const std::size_t hostile_from = link.states.size();
+  REQUIRE(link.pump_until([&] { return last_status().commands_refused == 3 + hostile; }, 5s));
+  REQUIRE(link.pump_until([&] { return link.states.size() > hostile_from + 50; }, 2s));
+  CHECK(last_status().commands_accepted == 0);
+  CHECK(tracking(link.states.back()));
 
   // A start where there is nothing: the next states are there.
   const Eigen::Vector3d empty_spot(6.0, -6.0, 4.0);

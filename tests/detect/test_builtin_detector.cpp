@@ -173,7 +173,7 @@ TEST_CASE("streak fragments are not joined when the second pass is off or nothin
 
 namespace {
 // A far UAV (Eq. 5: about 0.1 returns per scan at 34 m): one return every 0.1 s from t = 0.8 s
-// (after a background model of 5 images has been learnt), flying at 4 m/s towards the sensor;
+// (after the static scene has learnt for 0.5 s), flying at 4 m/s towards the sensor;
 // each image of 0.3 s holds three. with_company: the same returns 0.8 m lower as well, as a far
 // person's head and shoulders move together.
 constexpr double kSparseFrom = 0.8;
@@ -197,7 +197,7 @@ Objects sparse_uav(bool with_company = false) {
 }
 detect::BuiltinDetectorConfig quick_learning() {
   detect::BuiltinDetectorConfig c;
-  c.background.learn_images = 5;
+  c.background_after_s = 0.5;
   return c;
 }
 }  // namespace
@@ -248,7 +248,7 @@ TEST_CASE("a sparsely sampled static surface seen while the model learnt gives n
       p.push_back(detect_test::point(15.0 + 2.0 * u(rng), -4.0 + 1.2 * u(rng), -0.5, 75, t));
     }
   };
-  detect::BuiltinDetector d;  // the default: 30 images learnt
+  detect::BuiltinDetector d;  // the default: background used after 3 s
   CHECK_FALSE(run(d, 70, top));
   CHECK(d.counters().sparse_tracks == 0);
 }

@@ -275,9 +275,8 @@ TEST_CASE("session resumes without a handshake when the device kept it", "[drive
   REQUIRE(wait_until([&rig] { return rig.recorder.count(Kind::reconnected) == 1; }, 3s));
   CHECK(rig.recorder.last(Kind::reconnected)->text.find("kept the session") != std::string::npos);
   CHECK(rig.session.snapshot().stats.handshakes == 1);
-  // The packets not sent while silent show as a gap in the sensor timestamps.
-  REQUIRE(wait_until([&rig] { return rig.session.snapshot().stats.timestamp_gaps >= 1; }, 1s));
-  CHECK(rig.session.snapshot().stats.missing_packets >= 1000);
+  const std::size_t before = rig.recorder.packet_count();
+  CHECK(wait_until([&] { return rig.recorder.packet_count() > before + 100; }, 2s));
 }
 
 TEST_CASE("session handshakes again after the emulator reboots", "[driver][integration]") {

@@ -73,8 +73,9 @@ struct Harness {
     answer_all();
     REQUIRE(logic.state() == SessionState::streaming);
   }
-  DataResult data(const std::vector<std::uint8_t>& bytes, Ipv4 from = kDeviceIp) {
-    auto r = logic.on_data_datagram(now, {from, 40000}, bytes, points);
+  DataResult data(const std::vector<std::uint8_t>& bytes, Ipv4 from = kDeviceIp,
+                  std::uint16_t port = 40000) {
+    auto r = logic.on_data_datagram(now, {from, port}, bytes, points);
     collect();
     return r;
   }
@@ -296,9 +297,6 @@ TEST_CASE("a broadcast from the connected device means a new handshake", "[drive
   CHECK(h.logic.stats().handshakes == 2);
   CHECK(h.count(Kind::reconnected) == 1);
   CHECK(h.events.back().text.find("new handshake") != std::string::npos);
-  // The restarted device's clock begins again: not a gap.
-  h.data(point_packet(1'000'000));
-  CHECK(h.logic.stats().timestamp_gaps == 0);
 }
 
 TEST_CASE("a lost device that broadcasts again is handshaken again", "[driver][session]") {
@@ -345,34 +343,95 @@ TEST_CASE("session accepts data only from its device", "[driver][session]") {
   CHECK(stats.returns == 96);
 }
 
-TEST_CASE("session finds gaps in the sensor timestamps", "[driver][session]") {
+TEST_CASE("session takes each kind of data from one source port of the device",
+          "[driver][session]") {
   Harness h;
   h.connect();
-  constexpr std::int64_t kPeriod = 96 * 4'167;
-  auto send = [&h](std::int64_t k) { h.data(point_packet(1'000'000'000 + k * kPeriod)); };
-  for (int k = 0; k < 10; ++k) send(k);
-  CHECK(h.logic.stats().timestamp_gaps == 0);
+  CHECK(h.data(point_packet(0), kDeviceIp, 40000).verdict == DataVerdict::points);
+  CHECK(h.data(point_packet(400'000), kDeviceIp, 40001).verdict == DataVerdict::foreign);
+  CHECK(h.data(imu_packet(0), kDeviceIp, 40002).verdict == DataVerdict::imu);
+  CHECK(h.data(imu_packet(5'000'000), kDeviceIp, 40000).verdict == DataVerdict::foreign);
+  CHECK(h.data(point_packet(400'000), kDeviceIp, 40000).verdict == DataVerdict::points);
+  CHECK(h.data(point_packet(800'000), kOtherIp, 40000).verdict == DataVerdict::foreign);
+  const auto& stats = h.logic.stats();
+  CHECK(stats.foreign_other_port == 2);
+  CHECK(stats.foreign_other_address == 1);
+  CHECK(stats.foreign_no_device == 0);
+  CHECK(stats.foreign_datagrams == 3);
+  CHECK(stats.point_packets == 2);
+}
 
-  send(13);  // 10, 11, 12 missing
-  CHECK(h.logic.stats().timestamp_gaps == 1);
-  CHECK(h.logic.stats().missing_packets == 3);
+TEST_CASE("a broadcast with the device's code from elsewhere is ignored while it streams",
+          "[driver][session]") {
+  Harness h;
+  h.connect();
+  h.data(point_packet(0));
+  h.sink.take();
+  for (int i = 0; i < 5; ++i) h.broadcast(kCode, kOtherIp);
+  // The device's own address, but not the port its broadcasts and ACKs come from.
+  h.logic.on_broadcast_datagram(h.now, {kDeviceIp, 65001}, broadcast_frame(kCode), kHostIp, h.sink);
+  h.collect();
+  CHECK(h.sink.sent.empty());
+  CHECK(h.logic.state() == SessionState::streaming);
+  CHECK(h.logic.stats().foreign_broadcasts == 6);
+  CHECK(h.logic.stats().handshakes == 1);
+  CHECK(h.count(Kind::foreign_broadcast) == 1);  // reported once
+  CHECK(h.count(Kind::device_restarted) == 0);
+  REQUIRE(h.logic.snapshot().device.has_value());
+  CHECK(h.logic.snapshot().device->command_endpoint == kDeviceCmd);
+  // Its data still flows.
+  CHECK(h.data(point_packet(400'000)).verdict == DataVerdict::points);
+}
 
-  send(11);  // late, not missing
-  CHECK(h.logic.stats().out_of_order_packets == 1);
-  CHECK(h.logic.stats().missing_packets == 2);
-  send(13);  // duplicate of the newest
-  CHECK(h.logic.stats().duplicate_packets == 1);
+TEST_CASE("a broadcast with the device's code from elsewhere is taken once the device is lost",
+          "[driver][session]") {
+  SessionConfig config;
+  config.heartbeat_timeout = 300ms;
+  Harness h(config);
+  h.connect();
+  h.run_for(400ms);  // no heartbeat answers
+  REQUIRE(h.logic.state() == SessionState::lost);
+  h.sink.take();
+  h.broadcast(kCode, kOtherIp);
+  const auto sent = h.sent();
+  REQUIRE(sent.size() == 1);
+  CHECK(holds<HandshakeRequest>(sent[0]));
+  CHECK(sent[0].to == Endpoint{kOtherIp, 65000});
+  CHECK(h.logic.stats().foreign_broadcasts == 0);
+}
 
-  send(15);  // 14 missing
-  CHECK(h.logic.stats().timestamp_gaps == 2);
-  CHECK(h.logic.stats().missing_packets == 3);
-  send(14);  // fills that gap entirely
-  CHECK(h.logic.stats().timestamp_gaps == 1);
-  CHECK(h.logic.stats().missing_packets == 2);
+TEST_CASE("session takes ACKs only from the device's command endpoint", "[driver][session]") {
+  Harness h;
+  h.broadcast();
+  const auto sent = h.sent();
+  REQUIRE(sent.size() == 1);
+  const auto ack = ack_for(sent[0]);
+  REQUIRE(ack.has_value());
+  h.logic.on_command_datagram(h.now, {kOtherIp, 65000}, *ack, h.sink);
+  h.logic.on_command_datagram(h.now, {kDeviceIp, 65001}, *ack, h.sink);
+  CHECK(h.logic.stats().handshakes == 0);
+  CHECK(h.logic.stats().foreign_control == 2);
+  h.reply(*ack);
+  CHECK(h.logic.stats().handshakes == 1);
+}
 
-  h.data(point_packet(1'000));  // clock restarted
-  CHECK(h.logic.stats().clock_resets == 1);
-  CHECK(h.logic.stats().timestamp_gaps == 1);
+TEST_CASE("session asks for the local address only when a handshake begins", "[driver][session]") {
+  Harness h;
+  int asked = 0;
+  const SessionLogic::LocalAddressOf local = [&asked](const Endpoint&) {
+    ++asked;
+    return std::optional<Ipv4>(kHostIp);
+  };
+  const auto other = broadcast_frame("OTHERDEVICE0001");
+  const std::vector<std::uint8_t> noise(34, 0xA5);
+  for (int i = 0; i < 1000; ++i) {
+    h.logic.on_broadcast_datagram(h.now, {kOtherIp, 65000}, noise, local, h.sink);
+    h.logic.on_broadcast_datagram(h.now, {kOtherIp, 65000}, other, local, h.sink);
+  }
+  CHECK(asked == 1);  // the first device heard: a handshake
+  for (int i = 0; i < 1000; ++i)
+    h.logic.on_broadcast_datagram(h.now, {kOtherIp, 65000}, other, local, h.sink);
+  CHECK(asked == 1);  // its handshake is on its way
 }
 
 TEST_CASE("session exposes the status bits and the time sync in use", "[driver][session]") {

@@ -88,7 +88,7 @@ TEST_CASE("plot script: views, the plotted methods, quoted paths") {
   CHECK_THAT(s, Catch::Contains("set output '/out/o''hare-top.png'"));
   CHECK_THAT(s, Catch::Contains("'/d/m-const-5.dat' using 1:6"));
   CHECK_THAT(s, Catch::Contains("using 5:4"));
-  CHECK(plotted_methods({"const-50", "kf-ast", "ekf"}) ==
-        std::vector<std::string>{"ekf", "const-50"});
+  CHECK(plotted_methods({"const-50", "kf-ast", "const-5", "ekf-paper", "imm"}) ==
+        std::vector<std::string>{"imm", "ekf-paper", "const-5"});
   CHECK(gnuplot_quote("a'b") == "'a''b'");
 }

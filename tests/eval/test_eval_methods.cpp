@@ -5,17 +5,18 @@
 using namespace uavtrack;
 using namespace uavtrack::eval;
 
-TEST_CASE("the catalogue holds the nineteen method names of the tables") {
+TEST_CASE("the catalogue holds the method names of the tables") {
   std::vector<std::string> names;
   for (const auto& m : method_catalogue()) names.push_back(m.name);
   const std::vector<std::string> expected = {
       "const-2",          "const-5",          "const-10",
       "const-20",         "const-50",         "kf",
       "kf-ast",           "kf-adt",           "ekf",
-      "ekf-ast",          "ekf-adt",          "kf-decay-none",
-      "kf-decay-linear",  "kf-fuse-mean",     "kf-fuse-weighted",
-      "ekf-decay-none",   "ekf-decay-linear", "ekf-fuse-mean",
-      "ekf-fuse-weighted"};
+      "ekf-ast",          "ekf-adt",          "imm",
+      "imm-ast",          "imm-adt",          "kf-paper",
+      "ekf-paper",        "kf-decay-none",    "kf-decay-linear",
+      "kf-fuse-mean",     "kf-fuse-weighted", "ekf-decay-none",
+      "ekf-decay-linear", "ekf-fuse-mean",    "ekf-fuse-weighted"};
   CHECK(names == expected);
   CHECK_FALSE(method_config("ekf-decay-exponential"));
   CHECK_FALSE(method_config("const-3"));
@@ -57,6 +58,10 @@ TEST_CASE("adaptive methods set model, estimators, decay and fusion") {
        FusionMethod::ici},
       {"ekf-adt", MotionModel::ekf_ctrv, Estimators::adt_only, Decay::exponential,
        FusionMethod::ici},
+      {"imm", MotionModel::imm, Estimators::both, Decay::exponential, FusionMethod::ici},
+      {"imm-ast", MotionModel::imm, Estimators::ast_only, Decay::exponential, FusionMethod::ici},
+      {"imm-adt", MotionModel::imm, Estimators::adt_only, Decay::exponential, FusionMethod::ici},
+      {"ekf-paper", MotionModel::ekf_ctrv, Estimators::both, Decay::exponential, FusionMethod::ici},
       {"kf-decay-none", MotionModel::kf_cv, Estimators::both, Decay::none, FusionMethod::ici},
       {"kf-decay-linear", MotionModel::kf_cv, Estimators::both, Decay::linear, FusionMethod::ici},
       {"kf-fuse-mean", MotionModel::kf_cv, Estimators::both, Decay::exponential,
@@ -110,4 +115,28 @@ TEST_CASE("method lists: all, a list in catalogue order, an unknown name") {
   CHECK(bad.names.empty());
   CHECK_THAT(bad.error, Catch::Contains("'ukf'") && Catch::Contains("const-2"));
   CHECK_FALSE(parse_method_list("").error.empty());
+}
+
+TEST_CASE("the paper's methods leave out what the paper does not have") {
+  for (const char* name : {"kf-paper", "ekf-paper"}) {
+    INFO(name);
+    const auto c = method_config(name);
+    REQUIRE(c);
+    CHECK(c->association == core::Association::sphere_mean);
+    CHECK_FALSE(c->static_mask);
+    CHECK(c->background_end_s == 0.0);
+    CHECK(core::body_offset(*c) == 0.0);
+    CHECK(c->body_offset_vertical_m == 0.0);
+    CHECK(c->lifecycle == core::Lifecycle::fixed);
+    CHECK_FALSE(c->window_policy.hold_min_points);
+    CHECK(core::validate(*c).empty());
+  }
+  CHECK(method_config("kf-paper")->model == core::MotionModel::kf_cv);
+  CHECK(method_config("ekf-paper")->model == core::MotionModel::ekf_ctrv);
+  // The others keep what the base configuration says.
+  const auto imm = method_config("imm");
+  REQUIRE(imm);
+  CHECK(imm->association == core::Association::uav_mode);
+  CHECK(imm->static_mask);
+  CHECK(core::body_offset(*imm) == Approx(0.1 * imm->window_policy.uav_size_m));
 }

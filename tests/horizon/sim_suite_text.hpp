@@ -3,11 +3,10 @@
 
 #include <string>
 
-inline std::string small_suite_yaml(const std::string& extra_track = "") {
-  return R"(suite: test
-seed: 1
-truth_rate_hz: 200
-capture_t0_ns: 1767225600000000000
+// The suite's head: its name, seed 1, and the Horizon's sensor block (type 2, single return).
+inline std::string suite_head_yaml(const std::string& name, const std::string& capture_t0_ns) {
+  return "suite: " + name + "\nseed: 1\ntruth_rate_hz: 200\ncapture_t0_ns: " + capture_t0_ns +
+         R"(
 sensor:
   data_type: 2
   t0_ns: 1000000000
@@ -17,7 +16,20 @@ sensor:
   noise: {range_noise_m: 0.02, angular_noise_deg: 0.05, loss_probability: 0.01,
           min_range_m: 0.5, max_range_m: 260, range_at_10_percent_m: 90,
           false_alarm_probability: 0.0001, reflectivity_noise: 2}
-scenes:
+)";
+}
+
+// A track's `uav:` block without its trajectory: the suite's 0.45 m quadrotor, nothing hidden.
+inline const char* const kQuadrotorYaml = R"(    uav:
+      span_m: 0.45
+      body_reflectivity: 20
+      rotor_reflectivity: 12
+      rotor_pass_probability: 0.7
+      hidden: []
+)";
+
+inline std::string small_suite_yaml(const std::string& extra_track = "") {
+  return suite_head_yaml("test", "1767225600000000000") + R"(scenes:
   hall:
     kind: hall
     ground_z_m: -1.5
@@ -32,13 +44,8 @@ tracks:
     description: a lateral line at 8 m/s, 6 m away
     scene: hall
     duration_s: 1.0
-    uav:
-      span_m: 0.45
-      body_reflectivity: 20
-      rotor_reflectivity: 12
-      rotor_pass_probability: 0.7
-      hidden: []
-      trajectory:
+)" + kQuadrotorYaml +
+         R"(      trajectory:
         start: [6, -4, 0.2]
         heading_deg: 90
         speed_mps: 8

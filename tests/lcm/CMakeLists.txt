@@ -1,4 +1,5 @@
 uavtrack_add_test(lcm_state_message test_state_message.cpp LIBS uavtrack_lcm)
 uavtrack_add_test(lcm_status_message test_status_message.cpp LIBS uavtrack_lcm)
 uavtrack_add_test(lcm_command test_command.cpp LIBS uavtrack_lcm)
+uavtrack_add_test(lcm_command_decoder test_command_decoder.cpp LIBS uavtrack_lcm)
 uavtrack_add_test(lcm_udpm_netns test_udpm_netns.cpp LIBS uavtrack_lcm)

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -184,4 +185,45 @@ TEST_CASE("the listener's own thread receives commands and stops promptly") {
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
   CHECK(starts.load() == 1);
   CHECK(listener.counters().accepted == 1);
+}
+
+TEST_CASE("crash packets and random payloads are refused and counted, and the listener goes on") {
+  lcm::LCM lcm("memq://");
+  REQUIRE(lcm.good());
+  int starts = 0;
+  LcmCommandListener listener(lcm, "UAVTRACK_CMD", kLimits, [&](const Command&) { ++starts; });
+  const track_command_t reset = [] {
+    track_command_t m{};
+    m.kind = track_command_t::KIND_RESET;
+    return m;
+  }();
+  std::vector<std::uint8_t> crash(static_cast<std::size_t>(reset.getEncodedSize()));
+  reset.encode(crash.data(), 0, static_cast<int>(crash.size()));
+  crash.resize(28);
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<int> byte(0, 255), size(0, 120);
+  int sent = 0;
+  for (const std::uint8_t length_byte : {std::uint8_t{0x00}, std::uint8_t{0xFF}}) {
+    for (std::size_t i = 16; i < 20; ++i) crash[i] = length_byte;
+    lcm.publish("UAVTRACK_CMD", crash.data(), static_cast<unsigned>(crash.size()));
+    ++sent;
+  }
+  for (int i = 0; i < 1000; ++i) {
+    std::vector<std::uint8_t> b(static_cast<std::size_t>(size(rng)));
+    for (auto& x : b) x = static_cast<std::uint8_t>(byte(rng));
+    if (b.size() >= 8) std::copy(crash.begin(), crash.begin() + 8, b.begin());  // fingerprint
+    lcm.publish("UAVTRACK_CMD", b.data(), static_cast<unsigned>(b.size()));
+    ++sent;
+    listener.poll(0);  // memq's queue holds 100 messages: keep up with the sender
+  }
+  const track_command_t start = start_at(1, 2, 3);
+  lcm.publish("UAVTRACK_CMD", &start);
+  ++sent;
+  for (int i = 0; i < 20 && listener.counters().received < static_cast<std::uint64_t>(sent); ++i)
+    listener.poll(10);
+  const CommandCounters c = listener.counters();
+  CHECK(c.received == static_cast<std::uint64_t>(sent));
+  CHECK(c.refused == static_cast<std::uint64_t>(sent - 1));
+  CHECK(c.accepted == 1);
+  CHECK(starts == 1);
 }

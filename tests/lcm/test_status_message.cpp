@@ -15,7 +15,13 @@ TEST_CASE("the pipeline's counters fill the data-path and tracker fields") {
   uavtrack::pipeline::PipelineCounters c;
   c.decoder.packets = 1000;
   c.decoder.points = 96000;
-  c.decoder.lost_packets_estimate = 3;
+  c.decoder.time.lost = 3;
+  c.decoder.time.late = 6;
+  c.decoder.time.duplicate = 5;
+  c.decoder.time.future = 2;
+  c.decoder.time.past = 1;
+  c.decoder.time.unconfirmed = 3;
+  c.decoder.time.restarts = 1;
   c.decoder.rejected = 7;
   c.decoder.rejected_by_reason[static_cast<std::size_t>(uavtrack::driver::DecodeError::truncated)] =
       5;
@@ -29,7 +35,10 @@ TEST_CASE("the pipeline's counters fill the data-path and tracker fields") {
   c.tracker.scans_rejected = 1;
   c.tracker.gated_out = 4;
   c.tracker.tracks_started = 2;
-  c.tracker.tracks_lost = 1;
+  c.tracker.tracks_lost = 6;
+  c.tracker.lost_no_points = 3;
+  c.tracker.lost_background = 2;
+  c.tracker.lost_diverged = 1;
   c.status = uavtrack::core::TrackStatus::tracking;
 
   StatusSnapshot s;
@@ -42,18 +51,64 @@ TEST_CASE("the pipeline's counters fill the data-path and tracker fields") {
         std::string(uavtrack::driver::to_string(uavtrack::driver::DecodeError::truncated)));
   CHECK(s.rejects[0].count == 5);
   CHECK(s.rejects[1].count == 2);
-  REQUIRE(s.drops.size() == 2);
-  CHECK(s.drops[0].reason == "ring_full");
-  CHECK(s.drops[0].count == 11);
-  CHECK(s.drops[1].reason == "late_points");
-  CHECK(s.drops[1].count == 9);
+  CHECK(s.late_packets == 6);
+  CHECK(s.clock_restarts == 1);
+  const std::vector<std::pair<std::string, std::uint64_t>> drops{
+      {"ring_full", 11},  {"late_points", 9}, {"duplicate", 5},       {"time_ahead", 2},
+      {"time_behind", 1}, {"data_type", 0},   {"time_unconfirmed", 3}};
+  REQUIRE(s.drops.size() == drops.size());
+  for (std::size_t i = 0; i < drops.size(); ++i) {
+    CHECK(s.drops[i].reason == drops[i].first);
+    CHECK(s.drops[i].count == drops[i].second);
+  }
   CHECK(s.queue_high_water == 250);
   CHECK(s.queue_capacity == 4096);
   CHECK(s.scans == 400);
   CHECK(s.gated_out == 4);
   CHECK(s.tracks_started == 2);
+  CHECK(s.tracks_lost == 6);
+  CHECK(s.tracks_lost_no_points == 3);
+  CHECK(s.tracks_lost_background == 2);
+  CHECK(s.tracks_lost_diverged == 1);
   CHECK(s.track_status == uavtrack::core::TrackStatus::tracking);
   CHECK(s.timestamp_type == 3);
+}
+
+TEST_CASE("the session fills the device fields, its foreign datagrams by reason and broadcasts") {
+  uavtrack::driver::SessionSnapshot session;
+  session.state = uavtrack::driver::SessionState::streaming;
+  uavtrack::driver::DeviceInfo device;
+  device.broadcast_code = "EMU0HORIZON0001";
+  device.command_endpoint = {{127, 0, 0, 1}, 65000};
+  session.device = device;
+  session.stats.foreign_no_device = 4;
+  session.stats.foreign_other_address = 100;
+  session.stats.foreign_other_port = 2;
+  session.stats.foreign_control = 1;
+  session.stats.foreign_broadcasts = 5;
+  StatusSnapshot s;
+  s.drops = {{"ring_full", 0}};
+  fill_from_session(session, s);
+  CHECK(s.device_state == DeviceState::streaming);
+  CHECK(s.device_ip == "127.0.0.1");
+  CHECK(s.foreign_broadcasts == 5);
+  REQUIRE(s.drops.size() == 5);
+  CHECK(s.drops[1].reason == "foreign_no_device");
+  CHECK(s.drops[1].count == 4);
+  CHECK(s.drops[2].reason == "foreign_address");
+  CHECK(s.drops[2].count == 100);
+  CHECK(s.drops[3].reason == "foreign_port");
+  CHECK(s.drops[3].count == 2);
+  CHECK(s.drops[4].reason == "foreign_control");
+  CHECK(s.drops[4].count == 1);
+  s.commands_dropped = 7;
+  s.tracks_lost_background = 2;
+  const tracker_status_t m = make_status_message(s, 1);
+  CHECK(m.tracks_lost_background == 2);
+  CHECK(m.num_drop_reasons == 5);
+  CHECK(m.drop_count[2] == 100);
+  CHECK(m.foreign_broadcasts == 5);
+  CHECK(m.commands_dropped == 7);
 }
 
 TEST_CASE("the status word is decoded into the message's status bits") {

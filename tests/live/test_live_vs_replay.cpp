@@ -48,6 +48,7 @@ TEST_CASE("live and replayed states of the same packets are identical") {
   REQUIRE(live_tum.ok());
   pipeline::TumWriter live_writer(live_tum.get());
   pipeline::PipelineConfig pc;
+  pc.tracker = synthetic::tracker_config_for(spec.stream);
   pipeline::TrackingPipeline pipe(pc, {&live_writer});
   pipe.command_start(start);
   pipe.start();
@@ -83,7 +84,9 @@ TEST_CASE("live and replayed states of the same packets are identical") {
   std::fflush(live_tum.get());
   const auto live = pipe.counters();
   CHECK(feed->sent() == 3750);  // 1.5 s * 2,500 packets/s
-  CHECK(live.decoder.packets == 3750);
+  // Every packet but those held back while the stream's clock was confirmed.
+  CHECK(live.decoder.packets + live.decoder.time.unconfirmed == 3750);
+  CHECK(live.decoder.time.dropped() == live.decoder.time.unconfirmed);
   CHECK(live.ring_drops == 0);
   CHECK(live.decoder.imu_packets > 100);  // the emulator's own IMU stream at 200 Hz
 
@@ -93,6 +96,7 @@ TEST_CASE("live and replayed states of the same packets are identical") {
     q.filter.data_port = ingest.data_port();
     q.filter.source_ip = driver::parse_ipv4_host_order("127.0.0.2");
     q.init = start;
+    q.pipeline.tracker = pc.tracker;
     q.out_tum = out;
     q.progress = false;
     return replay::run_replay(q);
@@ -101,8 +105,8 @@ TEST_CASE("live and replayed states of the same packets are identical") {
   const auto from_ours = replay_of(dir.file("ours.pcap"), dir.file("ours.tum"));
   REQUIRE(from_tcpdump.exit_code == 0);
   REQUIRE(from_ours.exit_code == 0);
-  CHECK(from_tcpdump.pipeline.decoder.packets == 3750);
-  CHECK(from_ours.pipeline.decoder.packets == 3750);
+  CHECK(from_tcpdump.pipeline.decoder.packets == live.decoder.packets);
+  CHECK(from_ours.pipeline.decoder.packets == live.decoder.packets);
   const std::string live_states = slurp(dir.file("live.tum"));
   CHECK(std::count(live_states.begin(), live_states.end(), '\n') == 150);
   CHECK(slurp(dir.file("tcpdump.tum")) == live_states);

@@ -1,4 +1,8 @@
+#include <signal.h>
+#include <sys/resource.h>
+
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -172,4 +176,69 @@ TEST_CASE("rotation starts a new numbered file by size and by age") {
   RotatingPcapWriter plain(dir.file("plain.pcap"), {});
   REQUIRE(plain.write(0, d));
   CHECK(plain.current_path() == dir.file("plain.pcap"));
+}
+
+TEST_CASE("a failed write ends the file at its last whole record, readable, and says so") {
+  TempDir dir("pcap-full");
+  const std::string path = dir.file("full.pcap");
+  std::vector<std::uint8_t> payload(1000);  // records of 16 + 1042 bytes
+  const UdpDatagram d{0x7F000002, 0x7F000001, 60001, 56001, payload};
+  // A file size limit stands in for a full disk: writes beyond it fail (EFBIG) part way.
+  struct sigaction ignore = {}, old_action = {};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGXFSZ, &ignore, &old_action);
+  rlimit old_limit = {};
+  getrlimit(RLIMIT_FSIZE, &old_limit);
+  rlimit limit = old_limit;
+  limit.rlim_cur = 50'000;
+  int accepted = 0;
+  bool refused = false;
+  {
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &limit) == 0);
+    PcapWriter w(path);
+    REQUIRE(w.ok());
+    for (int i = 0; i < 200 && !refused; ++i) {
+      payload[0] = static_cast<std::uint8_t>(i);
+      if (w.write(1'700'000'000'000'000'000LL + i * 400'000LL, d)) {
+        ++accepted;
+      } else {
+        refused = true;
+      }
+    }
+    setrlimit(RLIMIT_FSIZE, &old_limit);
+    sigaction(SIGXFSZ, &old_action, nullptr);
+    REQUIRE(refused);
+    CHECK(w.failed());
+    CHECK_FALSE(w.ok());
+    CHECK_FALSE(w.write(0, d));
+    CHECK_FALSE(w.close());
+    CHECK_THAT(w.error(), Catch::Contains("full.pcap") && Catch::Contains("File too large") &&
+                              Catch::Contains("keeps the 47 whole records"));
+    CHECK(w.records() == 47);                          // 24 + 47 * 1058 bytes fit in 50,000
+    CHECK(static_cast<int>(w.records()) <= accepted);  // none that was refused
+  }
+  CHECK(std::filesystem::file_size(path) == 24 + 47 * 1058);
+  PcapReader r(path);
+  REQUIRE(r.ok());
+  PcapRecord rec;
+  int n = 0;
+  while (r.next(rec) == PcapReader::Next::record) {
+    CHECK(rec.bytes[42] == n);
+    ++n;
+  }
+  CHECK(r.error().empty());
+  CHECK(n == 47);
+}
+
+TEST_CASE("the rotating writer stops at a failed write and counts what the files keep") {
+  RotatingPcapWriter w("/dev/full", {});
+  std::vector<std::uint8_t> payload(1000);
+  const UdpDatagram d{0x7F000002, 0x7F000001, 60001, 56001, payload};
+  bool refused = false;
+  for (int i = 0; i < 100 && !refused; ++i) refused = !w.write(i, d);
+  CHECK(refused);
+  CHECK_FALSE(w.ok());
+  CHECK_THAT(w.error(), Catch::Contains("No space left on device"));
+  CHECK(w.records() == 0);
+  CHECK_FALSE(w.close());
 }

@@ -20,18 +20,27 @@ std::vector<std::uint8_t> packet(std::int64_t t_ns) {
   return out;
 }
 constexpr std::int64_t kPacketNs = 96 * 4167;
+
+// Feeds the packets that confirm a stream ending just before t_ns.
+void start_stream(pipeline::DatagramDecoder& d, std::int64_t t_ns) {
+  pipeline::PointBlock b;
+  for (int k = 4; k > 0; --k) d.decode(packet(t_ns - k * kPacketNs), b);
+  REQUIRE(d.counters().packets == 1);
+}
 }  // namespace
 
 TEST_CASE("point packets decode into a block with per-point times") {
   pipeline::DatagramDecoder d;
+  start_stream(d, 5'000'000);
   pipeline::PointBlock b;
   REQUIRE(d.decode(packet(5'000'000), b));
   CHECK(b.count == 96);
   CHECK(b.points[0].t_ns == 5'000'000);
   CHECK(b.points[95].t_ns == 5'000'000 + 95 * 4167);
   CHECK(b.points[7].x == Approx(1.0));
-  CHECK(d.counters().packets == 1);
-  CHECK(d.counters().points == 96);
+  CHECK(d.counters().packets == 2);
+  CHECK(d.counters().points == 2 * 96);
+  CHECK(d.counters().time.unconfirmed == 3);
   CHECK(d.counters().last_status_code == 0x200);
 }
 
@@ -61,7 +70,8 @@ TEST_CASE("rejected datagrams are counted by reason, IMU packets are counted apa
 TEST_CASE("a jump in sensor time is a gap, with the number of packets it lost") {
   pipeline::DatagramDecoder d;
   pipeline::PointBlock b;
-  std::int64_t t = 1'000'000;
+  std::int64_t t = 1'000'000'000;
+  start_stream(d, t);
   for (int i = 0; i < 10; ++i, t += kPacketNs) REQUIRE(d.decode(packet(t), b));
   CHECK(d.counters().gaps == 0);
   t += 3 * kPacketNs;  // three packets missing
@@ -70,11 +80,33 @@ TEST_CASE("a jump in sensor time is a gap, with the number of packets it lost") 
   CHECK(d.counters().lost_packets_estimate == 3);
 }
 
-TEST_CASE("a clock jump across the int64 range is one gap, without overflow") {
+TEST_CASE("a packet whose time fits nowhere in the stream is dropped, not a gap") {
   pipeline::DatagramDecoder d;
   pipeline::PointBlock b;
-  REQUIRE(d.decode(packet(1), b));
-  REQUIRE(d.decode(packet(9'000'000'000'000'000'000LL), b));
+  std::int64_t t = 1'000'000'000;
+  start_stream(d, t);
+  CHECK_FALSE(d.decode(packet(9'000'000'000'000'000'000LL), b));
+  REQUIRE(d.decode(packet(t), b));
+  CHECK_FALSE(d.decode(packet(t), b));  // a duplicate
+  const auto& c = d.counters();
+  CHECK(c.time.future == 1);
+  CHECK(c.time.duplicate == 1);
+  CHECK(c.gaps == 0);
+  CHECK(c.lost_packets_estimate == 0);
+  CHECK(c.packets == 2);
+}
+
+TEST_CASE("an undecodable datagram from the device stands in the slot it took") {
+  pipeline::DatagramDecoder d;
+  pipeline::PointBlock b;
+  std::int64_t t = 1'000'000'000;
+  start_stream(d, t);
+  auto damaged = packet(t);
+  damaged[0] = 4;  // version byte corrupted
+  CHECK_FALSE(d.decode(damaged, b));
+  REQUIRE(d.decode(packet(t + kPacketNs), b));
   CHECK(d.counters().gaps == 1);
-  CHECK(d.counters().lost_packets_estimate > 0);
+  CHECK(d.counters().lost_packets_estimate == 0);
+  REQUIRE(d.decode(packet(t + 3 * kPacketNs), b));
+  CHECK(d.counters().lost_packets_estimate == 1);
 }

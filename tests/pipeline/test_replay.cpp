@@ -37,6 +37,7 @@ replay::ReplayRequest request(const TempDir& dir, const std::string& capture,
   q.capture = capture;
   q.truth = dir.file("c.gt.tum");
   q.init = Eigen::Vector3d(14.0, 0.0, 1.5);
+  q.pipeline.tracker = synthetic::tracker_config_for(synthetic::StreamConfig{});
   q.out_tum = out;
   q.progress = false;
   return q;
@@ -51,14 +52,17 @@ TEST_CASE("a synthetic capture replays to a track within 5 cm of its ground trut
   INFO(replay::format_summary(q, r));
   CHECK(r.exit_code == 0);
   CHECK(r.capture.datagrams == 5000);
-  CHECK(r.pipeline.decoder.packets == 5000);
+  // All but the first three, held back while the stream's clock was confirmed.
+  CHECK(r.pipeline.decoder.packets == 5000 - 3);
+  CHECK(r.pipeline.decoder.time.unconfirmed == 3);
   CHECK(r.states == 200);
   CHECK(r.tum_lines == 200);
   REQUIRE(r.error_vs_truth);
   CHECK_FALSE(r.error_vs_truth->not_available());
   CHECK(r.error_vs_truth->rmse_m < 0.05);
   const std::string summary = replay::format_summary(q, r);
-  CHECK_THAT(summary, Catch::Contains("RMSE") && Catch::Contains("5000 point packets"));
+  CHECK_THAT(summary, Catch::Contains("RMSE") && Catch::Contains("4997 point packets") &&
+                          Catch::Contains("3 before the stream's clock was confirmed"));
 }
 
 TEST_CASE("pcapng from editcap gives identical states, pacing does not change them") {

@@ -103,7 +103,8 @@ TEST_CASE("a capture by the real tcpdump replays to the same states as our own w
   REQUIRE(theirs.exit_code == 0);
   REQUIRE(theirs_ng.exit_code == 0);
   CHECK(theirs.capture.datagrams == datagrams.size());
-  CHECK(theirs.pipeline.decoder.packets == datagrams.size());
+  CHECK(theirs.pipeline.decoder.packets + theirs.pipeline.decoder.time.unconfirmed ==
+        datagrams.size());
   CHECK(ours.tum_lines == 100);
   CHECK(slurp(dir.file("tcpdump.tum")) == slurp(dir.file("ours.tum")));
   CHECK(slurp(dir.file("tcpdump-ng.tum")) == slurp(dir.file("ours.tum")));

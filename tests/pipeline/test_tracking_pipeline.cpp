@@ -63,7 +63,8 @@ std::vector<pipeline::PublishedState> run(const std::vector<std::vector<std::uin
   for (const auto& d : packets) p.push_datagram(d, pipeline::monotonic_ns());
   p.finish();
   const auto c = p.counters();
-  CHECK(c.decoder.packets == packets.size());
+  // Every packet went on, but the first ones, held back while the stream's clock was confirmed.
+  CHECK(c.decoder.packets + c.decoder.time.unconfirmed == packets.size());
   CHECK(c.states == sink.states.size());
   return sink.states;
 }
@@ -72,6 +73,7 @@ std::vector<pipeline::PublishedState> run(const std::vector<std::vector<std::uin
 TEST_CASE("datagrams through the ring and the tracker thread become one state per scan") {
   const auto packets = circle_packets(21);
   pipeline::PipelineConfig config;
+  config.tracker = synthetic::tracker_config_for(synthetic::StreamConfig{});
   config.wait_when_full = true;
   const auto states = run(packets, config);
   // 150 scans of 25 packets each; the last scan is emitted at finish().
@@ -114,7 +116,8 @@ TEST_CASE("live mode: a full ring drops and counts, never blocks, commands reach
   Collect sink;
   pipeline::TrackingPipeline p(config, {&sink});
   for (int i = 0; i < 20; ++i) p.push_datagram(packets[static_cast<std::size_t>(i)], 1);
-  CHECK(p.counters().ring_drops == 12);  // the tracker thread is not running yet
+  // The tracker thread is not running yet: what the decoder passes on beyond 8 blocks is dropped.
+  CHECK(p.counters().ring_drops == 20 - p.counters().decoder.time.unconfirmed - 8);
   CHECK(p.counters().ring_high_water == 8);
   p.start();
   p.command_reset();

@@ -7,9 +7,12 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
-#include "datagram_decoder.hpp"
+#include "recorded_points.hpp"
 #include "tum_reader.hpp"
+#include "uavtrack/core/trajectory_alignment.hpp"
+#include "uavtrack/recording/bag_recording.hpp"
 
 namespace uavtrack::eval {
 
@@ -68,14 +71,16 @@ VisibleStart read_visible_start(const std::string& info_json) {
   std::ostringstream all;
   all << in.rdbuf();
   const std::string text = all.str();
-  if (const auto f = json_value(text, "first_visible_s"); f && *f != "null") {
+  for (const char* key : {"first_visible_s", "known_start_s"}) {
+    const auto f = json_value(text, key);
+    if (!f || *f == "null") continue;
     char* end = nullptr;
     const double s = std::strtod(f->c_str(), &end);
     if (end == f->c_str() || !std::isfinite(s) || s < 0.0) {
-      v.error = info_json + ": first_visible_s is '" + *f + "' (expected seconds >= 0 or null)";
+      v.error = info_json + ": " + key + " is '" + *f + "' (expected seconds >= 0 or null)";
       return v;
     }
-    v.first_visible_s = s;
+    (std::string_view(key) == "known_start_s" ? v.known_start_s : v.first_visible_s) = s;
   }
   if (const auto t = json_value(text, "sensor_t0_ns")) {
     char* end = nullptr;
@@ -92,15 +97,16 @@ VisibleStart read_visible_start(const std::string& info_json) {
 KnownStart known_start(const EvalCapture& c, const core::ScanAssemblerConfig& scan,
                        const driver::CaptureFilter& filter) {
   KnownStart s;
-  pipeline::TumTrajectory truth = pipeline::read_tum(c.truth);
+  LoadedTruth truth = load_truth(c);
   if (!truth.error.empty()) {
     s.error = truth.error;
     return s;
   }
+  const std::string truth_name = c.truth_topic.empty() ? c.truth : c.truth_topic;
   if (truth.poses.size() < 2) {
     s.no_truth = truth.poses.empty();
-    s.error = c.truth + (s.no_truth ? ": no pose (a capture without a UAV has nothing to score)"
-                                    : ": one pose (expected a trajectory)");
+    s.error = truth_name + (s.no_truth ? ": no pose (a capture without a UAV has nothing to score)"
+                                       : ": one pose (expected a trajectory)");
     return s;
   }
   const core::TimeNs p = scan.period_ns;
@@ -113,33 +119,59 @@ KnownStart known_start(const EvalCapture& c, const core::ScanAssemblerConfig& sc
       s.error = v.error;
       return s;
     }
-    if (v.first_visible_s) {
-      // The known start is where the UAV is first seen: before that no method has anything to
-      // track, so the run and its score begin there (the track start is the truth's first pose
-      // when the file gives no sensor_t0_ns).
-      const core::TimeNs t0 = v.sensor_t0_ns.value_or(truth.poses.front().t_ns);
-      s.first_visible_s = v.first_visible_s;
-      s.start_ns = floor_to_period(t0 + static_cast<core::TimeNs>(*v.first_visible_s * 1e9));
+    // The known start is where the UAV is first seen (or where the suite says to start a UAV
+    // too far to be "visible"): before that no method has anything to track, so the run and its
+    // score begin there (the track start is the truth's first pose when the file gives no
+    // sensor_t0_ns).
+    const core::TimeNs t0 = v.sensor_t0_ns.value_or(truth.poses.front().t_ns);
+    const auto at = [&](double seconds) {
+      return floor_to_period(t0 + static_cast<core::TimeNs>(seconds * 1e9));
+    };
+    if (v.first_visible_s) s.visible_ns = at(*v.first_visible_s);
+    if (const auto start = v.known_start_s ? v.known_start_s : v.first_visible_s) {
+      s.first_visible_s = start;
+      s.start_ns = at(*start);
     }
   }
-  driver::CaptureSource source(c.pcap, filter);
-  if (!source.ok()) {
-    s.error = source.error();
+  recording::RecordingOptions options{filter, c.topic};
+  recording::OpenedRecording opened = recording::open_recording(c.pcap, options);
+  if (!opened.source) {
+    s.error = opened.error;
     return s;
   }
-  pipeline::DatagramDecoder decoder;
-  pipeline::PointBlock block;
-  driver::CapturedDatagram d;
+  pipeline::RecordedPoints points(*opened.source);
+  std::span<const core::Point> batch;
   bool found = false;
-  while (!found && source.next(d)) found = decoder.decode(d.udp.payload, block) && block.count > 0;
+  while (!found && points.next(batch)) found = !batch.empty();
   if (!found) {
-    s.error = c.pcap + ": no point packet to the data port " + std::to_string(filter.data_port) +
-              (source.error().empty() ? "" : " (" + source.error() + ")");
+    s.error = c.pcap + ": no points (" +
+              (opened.source->kind() == recording::RecordingKind::ros1_bag
+                   ? std::string("on the LiDAR topic")
+                   : "no point packet to the data port " + std::to_string(filter.data_port)) +
+              ")" + (opened.source->error().empty() ? "" : " (" + opened.source->error() + ")");
     return s;
   }
-  const core::TimeNs t = block.points[0].t_ns;
+  const core::TimeNs t = batch.front().t_ns;
   s.first_scan_ns = std::max(floor_to_period(t), s.start_ns.value_or(floor_to_period(t))) + p;
-  s.truth = std::move(truth.poses);
+  const auto* bag = dynamic_cast<const recording::BagRecording*>(opened.source.get());
+  s.offset = guess_offset(c, truth, bag ? bag->receive_minus_sensor_ns() : std::nullopt, t);
+  s.world_truth = truth.world_frame;
+  if (s.world_truth) {
+    s.truth_world = truth.poses;
+    // In the sensor frame when the transform is known; else only times are (the start comes from
+    // init or detection, the score from a fitted transform).
+    const auto given = given_transform(c);
+    s.truth = core::transform_truth(truth.poses, s.offset.offset_ns,
+                                    given.value_or(core::RigidTransform{}));
+    s.detect_start = !given && !c.init;
+  } else {
+    s.truth = std::move(truth.poses);
+  }
+  if (c.init) {
+    s.position = *c.init;  // the given start wins (at rest)
+    return s;
+  }
+  if (s.detect_start) return s;
   const core::TimeNs t0 = std::clamp(s.first_scan_ns, s.truth.front().t_ns, s.truth.back().t_ns);
   s.position = *core::interpolate(s.truth, t0);
   const core::TimeNs half = 50'000'000;

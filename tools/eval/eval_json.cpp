@@ -76,12 +76,28 @@ std::string to_json(const EvalResults& r) {
     for (const auto& name : r.methods) {
       const MethodResult* m = r.find(t, name);
       if (!m) continue;
+      const core::ErrorComponents& c = m->error.components;
       o << (first_m ? "\n" : ",\n") << "      " << json_string(name)
         << ": {\"rmse_all_m\": " << number(m->error.rmse_m)
         << ", \"max_error_m\": " << number(m->error.max_error_m)
         << ", \"diverged\": " << (m->error.diverged ? "true" : "false")
         << ", \"incomplete\": " << (m->error.incomplete ? "true" : "false")
-        << ", \"states\": " << m->states << ", \"matched\": " << m->error.matched << "}";
+        << ", \"states\": " << m->states << ", \"matched\": " << m->error.matched
+        << ", \"mean_radial_m\": " << number(c.mean.x())
+        << ", \"mean_tangential_m\": " << number(c.mean.y())
+        << ", \"mean_vertical_m\": " << number(c.mean.z())
+        << ", \"rms_radial_m\": " << number(c.rms.x())
+        << ", \"rms_tangential_m\": " << number(c.rms.y())
+        << ", \"rms_vertical_m\": " << number(c.rms.z());
+      o << ", \"ends_no_points\": " << m->ends.no_points
+        << ", \"ends_background\": " << m->ends.background
+        << ", \"ends_diverged\": " << m->ends.diverged
+        << ", \"captured_s\": " << number(m->captured_s);
+      if (m->known_start_ns)
+        o << ", \"starts\": " << m->starts << ", \"first_start_after_visible_s\": "
+          << (m->first_start_ns ? number(core::to_seconds(*m->first_start_ns - *m->known_start_ns))
+                                : "null");
+      o << "}";
       first_m = false;
     }
     o << "\n    }}";

@@ -12,12 +12,20 @@ std::vector<MethodInfo> make_catalogue() {
   for (int n : kConstantWindows)
     m.push_back({"const-" + std::to_string(n),
                  "constant window of " + std::to_string(n) + " scans, one KF-CV tracker"});
-  for (const char* model : {"kf", "ekf"}) {
+  for (const char* model : {"kf", "ekf", "imm"}) {
     const std::string p = model;
-    const std::string what = p == "kf" ? "KF-CV" : "EKF-CTRV";
+    const std::string what = p == "kf"    ? "KF-CV"
+                             : p == "ekf" ? "EKF-CTRV"
+                                          : "IMM (straight, turning, manoeuvring EKF-CTRV modes)";
     m.push_back({p, "adaptive " + what + ", AST and ADT fused by ICI, exponential decay"});
     m.push_back({p + "-ast", "adaptive " + what + ", AST only (1-5 scans)"});
     m.push_back({p + "-adt", "adaptive " + what + ", ADT only (10-50 scans)"});
+  }
+  for (const char* model : {"kf", "ekf"}) {
+    const std::string p = model;
+    m.push_back({p + "-paper", std::string(p == "kf" ? "KF-CV" : "EKF-CTRV") +
+                                   " fused as the paper has it: the mean of the search sphere, no "
+                                   "static scene, no body-centre correction, lost after 1 s"});
   }
   for (const char* model : {"kf", "ekf"}) {
     const std::string p = model;
@@ -62,11 +70,15 @@ std::optional<core::DualTrackerConfig> method_config(const std::string& name,
     return c;
   }
   const bool kf = name.rfind("kf", 0) == 0;
-  c.model = kf ? core::MotionModel::kf_cv : core::MotionModel::ekf_ctrv;
+  const bool imm = name.rfind("imm", 0) == 0;
+  c.model = kf    ? core::MotionModel::kf_cv
+            : imm ? core::MotionModel::imm
+                  : core::MotionModel::ekf_ctrv;
   c.estimators = core::Estimators::both;
   c.fusion = core::FusionMethod::ici;
   c.weighting.decay = core::Decay::exponential;
   const std::string rest = name.substr(kf ? 2 : 3);
+  if (rest == "-paper") c = core::paper_method(c);
   if (rest == "-ast") c.estimators = core::Estimators::ast_only;
   if (rest == "-adt") c.estimators = core::Estimators::adt_only;
   if (rest == "-decay-none") c.weighting.decay = core::Decay::none;

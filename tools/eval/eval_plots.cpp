@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> plotted_methods(const std::vector<std::string>& run) {
   std::vector<std::string> out;
-  for (const char* m : {"ekf", "kf", "const-5", "const-50"})
+  for (const char* m : {"imm", "ekf-paper", "kf", "const-5"})
     for (const auto& r : run)
       if (r == m) out.push_back(r);
   return out;
@@ -92,7 +92,7 @@ std::string plot_script(const TrackResult& t, const std::vector<std::string>& me
   };
   // One colour per method in every view.
   const auto colour = [](const std::string& m) {
-    if (m == "ekf") return "#d62728";
+    if (m == "imm") return "#d62728";
     if (m == "kf") return "#1f77b4";
     if (m == "const-5") return "#2ca02c";
     return "#ff7f0e";

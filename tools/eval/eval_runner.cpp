@@ -23,6 +23,43 @@ class EstimateCollector final : public pipeline::StateSink {
   std::vector<core::TimedPosition> estimates;
 };
 
+// The positions of the states that claim a measurement (status tracking), to count the time a
+// track was measured on something that is not the UAV.
+class TrackingCollector final : public pipeline::StateSink {
+ public:
+  void on_state(const pipeline::PublishedState& s) override {
+    if (s.state.has_estimate && s.state.status == core::TrackStatus::tracking)
+      tracking.push_back({s.state.t_ns, s.state.position});
+  }
+  std::vector<core::TimedPosition> tracking;
+};
+
+// Seconds of tracking states farther than far_m from the truth (one state per scan period).
+double captured_seconds(const std::vector<core::TimedPosition>& tracking,
+                        const std::vector<core::TimedPosition>& truth, double scan_period_s) {
+  constexpr double kFarM = 0.5;
+  std::size_t far = 0;
+  for (const auto& e : tracking)
+    if (const auto g = core::interpolate(truth, e.t_ns); g && (*g - e.p).norm() > kFarM) ++far;
+  return static_cast<double>(far) * scan_period_s;
+}
+
+// The first start of a track and how many there were (runs started by detection).
+class StartWatcher final : public pipeline::StateSink {
+ public:
+  void on_state(const pipeline::PublishedState& s) override {
+    if (s.origin == pipeline::TrackOrigin::none || s.started_t_ns == last_) return;
+    last_ = s.started_t_ns;
+    if (!first) first = s.started_t_ns;
+    ++starts;
+  }
+  std::optional<core::TimeNs> first;
+  std::uint64_t starts = 0;
+
+ private:
+  core::TimeNs last_ = -1;
+};
+
 struct Job {
   std::size_t track;
   std::string method;
@@ -70,23 +107,54 @@ EvalRun run_eval(const EvalRequest& q) {
       const Job& job = jobs[j];
       const KnownStart& s = starts[job.track];
       replay::ReplayRequest r;
-      r.capture = captures[job.track].pcap;
-      r.truth = captures[job.track].truth;
+      const EvalCapture& capture = captures[job.track];
+      r.capture = capture.pcap;
+      r.topic = capture.topic;
+      r.truth = s.world_truth ? std::string{} : capture.truth;  // world truth: scored below
       r.filter = q.filter;
-      r.init = s.position;
-      r.init_velocity = s.velocity;
-      r.start_ns = s.start_ns;
+      const bool by_detection = s.detect_start || q.start_by_detection;
+      if (!by_detection) {
+        r.init = s.position;
+        r.init_velocity = s.velocity;
+      }
+      if (q.start_by_detection && !s.world_truth) {
+        r.score_from_ns = s.visible_ns ? s.visible_ns : s.start_ns;
+      } else {
+        r.start_ns = s.start_ns;
+      }
       r.pipeline = q.base;
       r.pipeline.tracker = *method_config(job.method, q.base.tracker);
+      r.pipeline.detection.enabled = by_detection;
+      StartWatcher starts;
+      if (by_detection) r.sinks.push_back(&starts);
+      TrackingCollector tracking;
+      if (!s.world_truth) r.sinks.push_back(&tracking);
       r.progress = false;
+      if (!q.states_dir.empty())
+        r.out_csv = q.states_dir + "/" + captures[job.track].name + "." + job.method + ".csv";
       EstimateCollector collector;
       const bool keep = q.keep_estimates.count(job.method) > 0;
-      if (keep) r.sinks.push_back(&collector);
+      if (keep || s.world_truth) r.sinks.push_back(&collector);
       const replay::ReplayResult result = replay::run_replay(r);
       MethodResult& out = outcomes[j];
       out.states = result.states;
       if (result.error_vs_truth) out.error = *result.error_vs_truth;
+      if (s.world_truth) {
+        out.alignment = align_truth(collector.estimates, s.truth_world, capture, s.offset,
+                                    replay::ReplayResult{}.rule);
+        out.error = out.alignment->given_error.value_or(out.alignment->fitted_error);
+      }
       if (keep) out.estimates = std::move(collector.estimates);
+      const core::TrackerCounters& tc = result.pipeline.tracker;
+      out.ends = {tc.lost_no_points, tc.lost_background, tc.lost_diverged};
+      if (!s.world_truth)
+        out.captured_s = captured_seconds(tracking.tracking, s.truth,
+                                          core::to_seconds(r.pipeline.scan.period_ns));
+      if (by_detection) {
+        out.first_start_ns = starts.first;
+        out.starts = starts.starts;
+        out.known_start_ns = s.visible_ns ? s.visible_ns : s.start_ns;
+      }
       if (result.exit_code != 0)
         job_errors[j] = captures[job.track].name + " (" + job.method + "): " + result.error;
       {

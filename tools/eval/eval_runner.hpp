@@ -19,6 +19,10 @@ struct EvalRequest {
   driver::CaptureFilter filter;
   unsigned jobs = 0;                     // 0: one per core
   std::set<std::string> keep_estimates;  // methods whose estimates are kept (for the plots)
+  // Every run starts its track by detection (no start position) from the recording's first scan;
+  // the score still begins at the known start (where the UAV is first visible).
+  bool start_by_detection = false;
+  std::string states_dir;  // non-empty: every run's states as DIR/TRACK.METHOD.csv (replay --csv)
   bool progress = true;
 };
 

@@ -38,7 +38,22 @@ std::string format_cell(const std::optional<double>& rmse_m, bool best, int deci
 // One table over the methods of spec that were run; "" when none was.
 std::string format_table(const TableSpec& spec, const EvalResults& results);
 
-// The three tables with the start of the tracks, the baseline and the N/A rule.
+// The error of one method split along the line of sight (core::ErrorComponents), per track:
+// means and RMS of the radial, horizontal-tangential and vertical components; "" when the
+// method was not run.
+std::string format_components_table(const EvalResults& results, const std::string& method);
+
+// How one method's tracks ended, by reason, and the seconds each claimed a measurement more than
+// 0.5 m from the truth (measured on something that is not the UAV); "" when not run.
+std::string format_lifecycle_table(const EvalResults& results, const std::string& method);
+
+// Runs started by detection: per track and method, the time from the UAV's first visibility to
+// the first start, and the RMSE from then on; a footer of the runs started within 1 s and not
+// N/A. "" when no run started by detection.
+std::string format_start_table(const EvalResults& results);
+
+// The three tables, then the error components of the fused EKF and KF, with the start of the
+// tracks, the baseline and the N/A rule.
 std::string format_tables(const EvalResults& results);
 
 // The sentences printed with the tables.

@@ -77,11 +77,13 @@ scenes:
     ground_z_m: -1.5
     walls: {min_xy: [-3, -4], max_xy: [30, 4], ceiling_z_m: 3}
     reflectivity: {floor: 30, walls: 100, ceiling: 80}
+    # Beside t10's path (y = 3): the poles' surfaces 0.37 and 0.32 m from the UAV's centre, the
+    # box's side 0.3 m from it.
     poles:
-      - {x: 9, y: 3.2, radius_m: 0.08, height_m: 4.5, reflectivity: 60}
+      - {x: 9, y: 3.45, radius_m: 0.08, height_m: 4.5, reflectivity: 60}
       - {x: 13, y: 2.6, radius_m: 0.08, height_m: 4.5, reflectivity: 60}
     boxes:
-      - {x: 10.5, y: 3.2, yaw_deg: 0, size: [0.8, 0.6, 0.6], reflectivity: 75}
+      - {x: 10.5, y: 3.6, yaw_deg: 0, size: [0.8, 0.6, 0.6], reflectivity: 75}
       - {x: 7, y: -3, yaw_deg: 10, size: [1.0, 1.0, 1.2], reflectivity: 75}
     people:
       - {x: 12, y: 1.8, height_m: 1.7, reflectivity: 45}

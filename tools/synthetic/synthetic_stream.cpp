@@ -6,6 +6,13 @@
 
 namespace uavtrack::synthetic {
 
+core::DualTrackerConfig tracker_config_for(const StreamConfig& stream,
+                                           core::DualTrackerConfig base) {
+  base.window_policy.points_at_4m = stream.points_at_4m;
+  base.body_offset_m = 0.0;
+  return base;
+}
+
 Trajectory circle(const Eigen::Vector3d& centre, double radius_m, double speed_mps) {
   const double w = speed_mps / radius_m;
   return [=](double t) {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "uavtrack/core/dual_tracker.hpp"
 #include "uavtrack/core/point.hpp"
 
 namespace uavtrack::synthetic {
@@ -41,6 +42,11 @@ struct StreamConfig {
   std::uint64_t seed = 1;
   core::TimeNs t0_ns = 1'000'000'000;  // sensor time of the stream's t = 0
 };
+
+// The tracker configured for a stream of this fixture: its N_4, and no body-centre correction (the
+// fixture's UAV is a symmetric disc about the truth, not the near side a LiDAR sees).
+core::DualTrackerConfig tracker_config_for(const StreamConfig& stream,
+                                           core::DualTrackerConfig base = {});
 
 class SyntheticStream {
  public:

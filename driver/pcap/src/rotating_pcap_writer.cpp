@@ -23,7 +23,7 @@ std::string RotatingPcapWriter::name(std::uint64_t index) const {
 }
 
 bool RotatingPcapWriter::open_next() {
-  if (writer_) writer_.reset();  // closes and flushes the previous file
+  if (writer_ && !close()) return false;
   current_ = name(files_);
   writer_ = std::make_unique<PcapWriter>(current_);
   opened_ns_ = -1;
@@ -44,13 +44,30 @@ bool RotatingPcapWriter::write(std::int64_t t_ns, const UdpDatagram& d) {
       policy_.max_age_ns > 0 && opened_ns_ >= 0 && t_ns - opened_ns_ >= policy_.max_age_ns;
   if ((too_big || too_old) && !open_next()) return false;
   if (opened_ns_ < 0) opened_ns_ = t_ns;
-  if (!writer_->write(t_ns, d)) return false;
-  ++records_;
-  return true;
+  const std::uint64_t before = writer_->records();
+  const bool written = writer_->write(t_ns, d);
+  // After a failure the file keeps fewer records than were written to it.
+  records_ = records_ - before + writer_->records();
+  if (!written && writer_->failed()) error_ = writer_->error();
+  return written;
 }
 
-void RotatingPcapWriter::flush() {
-  if (writer_) writer_->flush();
+bool RotatingPcapWriter::flush() {
+  if (!writer_) return false;
+  const std::uint64_t before = writer_->records();
+  const bool ok = writer_->flush();
+  records_ = records_ - before + writer_->records();
+  if (!ok && writer_->failed()) error_ = writer_->error();
+  return ok;
+}
+
+bool RotatingPcapWriter::close() {
+  if (!writer_) return error_.empty();
+  const std::uint64_t before = writer_->records();
+  const bool ok = writer_->close();
+  records_ = records_ - before + writer_->records();
+  if (!ok) error_ = writer_->error();
+  return ok && error_.empty();
 }
 
 }  // namespace uavtrack::driver

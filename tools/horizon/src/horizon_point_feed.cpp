@@ -30,6 +30,7 @@ void HorizonPointFeed::fill(const driver::emulator::PointRequest& request,
   if (!sim_ || sensor_.record_interval_ns != request.record_interval_ns) {
     // The pattern follows the emulator's record rate (it depends on the data type asked for).
     sensor_.record_interval_ns = request.record_interval_ns;
+    sensor_.returns = static_cast<int>(request.returns_per_record);
     sim_ = std::make_unique<TrackSimulator>(sensor_, *scene_, seed_);
     next_ = 0;
   }
@@ -45,6 +46,7 @@ void HorizonPointFeed::fill(const driver::emulator::PointRequest& request,
     const Firing f = sim_->fire(next_++);
     const std::size_t slot = i * request.returns_per_record;
     if (slot < out.size()) out[slot] = f.point;
+    if (request.returns_per_record > 1 && slot + 1 < out.size()) out[slot + 1] = f.second;
   }
 }
 

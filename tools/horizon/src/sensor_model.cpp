@@ -17,8 +17,30 @@ double detection_range(const SensorNoiseConfig& c, std::uint8_t reflectivity,
   return std::min(c.max_range_m, c.range_at_10_percent_m * std::sqrt(rho / 0.1));
 }
 
+namespace {
+
+// The return of a surface met at `range` along `dir` (measured direction), or nothing.
+core::Point surface_point(const Eigen::Vector3d& dir, double range, std::uint8_t reflectivity,
+                          std::uint8_t tag) {
+  core::Point p;
+  if (!(range > 0.0)) return p;
+  p.x = static_cast<float>(range * dir.x());
+  p.y = static_cast<float>(range * dir.y());
+  p.z = static_cast<float>(range * dir.z());
+  p.reflectivity = reflectivity;
+  p.tag = tag;
+  return p;
+}
+
+std::uint8_t dimmed_reflectivity(std::uint8_t r, double cos_inc, double noise) {
+  const double dimmed = r * (0.6 + 0.4 * cos_inc) + noise;
+  return static_cast<std::uint8_t>(std::clamp(std::lround(dimmed), 0L, 255L));
+}
+
+}  // namespace
+
 Firing fire(const SensorNoiseConfig& c, const Scene& scene, const BeamAngles& angles, double t_s,
-            Rng& rng) {
+            Rng& rng, int returns) {
   Firing f;
   Ray ray;
   ray.direction = ScanPattern::direction(angles);
@@ -53,17 +75,30 @@ Firing fire(const SensorNoiseConfig& c, const Scene& scene, const BeamAngles& an
     tag = kTagFirstReturn | kTagIntensityNoise;
   } else if (seen) {
     range = hit.range + n_range * c.range_noise_m;
-    const double dimmed = hit.reflectivity * (0.6 + 0.4 * cos_inc) + n_refl * c.reflectivity_noise;
-    refl = static_cast<std::uint8_t>(std::clamp(std::lround(dimmed), 0L, 255L));
+    refl = dimmed_reflectivity(hit.reflectivity, cos_inc, n_refl * c.reflectivity_noise);
     tag = kTagFirstReturn;
     f.on_uav = hit.on_uav;
   }
-  if (range > 0.0) {
-    f.point.x = static_cast<float>(range * dir.x());
-    f.point.y = static_cast<float>(range * dir.y());
-    f.point.z = static_cast<float>(range * dir.z());
-    f.point.reflectivity = refl;
-    f.point.tag = tag;
+  f.point = surface_point(dir, range, refl, tag);
+  if (returns < 2) return f;
+
+  // The second return: the surface behind a part that lets light through, else the same one.
+  const double n_range2 = rng.normal();
+  const double u_loss2 = rng.uniform();
+  const double n_refl2 = rng.normal();
+  const SceneHit behind = scene.cast(ray, t_s, 0.0);  // u = 0 passes every see-through part
+  const bool through = behind.range > hit.range + 1e-6;
+  const SceneHit& h2 = through ? behind : hit;
+  const double cos2 = std::abs(h2.normal.dot(ray.direction));
+  const bool seen2 = h2.range >= c.min_range_m &&
+                     h2.range <= detection_range(c, h2.reflectivity, cos2) &&
+                     u_loss2 >= c.loss_probability;
+  if (seen2) {
+    f.second =
+        surface_point(dir, h2.range + n_range2 * c.range_noise_m,
+                      dimmed_reflectivity(h2.reflectivity, cos2, n_refl2 * c.reflectivity_noise),
+                      static_cast<std::uint8_t>(kTagFirstReturn + (through ? 0x10 : 0)));
+    f.second_on_uav = h2.on_uav;
   }
   return f;
 }

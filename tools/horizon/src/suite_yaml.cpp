@@ -337,6 +337,30 @@ void read_uav(MapView& m, UavSpec& u) {
   if (t.ok()) read_trajectory(t, u.trajectory, false);
 }
 
+driver::DataType read_data_type(MapView& m, const std::string& k) {
+  const YAML::Node n = m.node(k, false, "a point data type (0-5, 7, 8)");
+  const auto type = m.integer(k, 0, 8, 2);
+  if (type == 6) m.reader().error(n, m.key(k), "a point data type (0-5, 7, 8)", "'6' (IMU)");
+  return static_cast<driver::DataType>(type);
+}
+
+void read_track_sensor(MapView& m, TrackSensor& s) {
+  if (m.has("data_type"))
+    s.data_type = read_data_type(m, "data_type");
+  else
+    m.mark("data_type");
+  if (m.has("timestamp"))
+    s.timestamp = m.word("timestamp", {"none", "ptp"}) == "ptp" ? driver::TimestampType::ptp
+                                                                : driver::TimestampType::none;
+  else
+    m.mark("timestamp");
+  if (m.has("t0_ns"))
+    s.t0_ns = m.integer("t0_ns", 0, INT64_MAX / 2, 0);
+  else
+    m.mark("t0_ns");
+  s.packet_loss = m.number("packet_loss", 0.0, 0.9, 0.0, false);
+}
+
 void read_document(Reader& r, const YAML::Node& root, SuiteSpec& s) {
   MapView top(r, root, "");
   if (!top.ok()) return;
@@ -346,12 +370,7 @@ void read_document(Reader& r, const YAML::Node& root, SuiteSpec& s) {
   s.capture_t0_ns = top.integer("capture_t0_ns", 0, INT64_MAX, s.capture_t0_ns);
   {
     MapView sensor(r, top.node("sensor", true, "a map"), "sensor");
-    const auto type = sensor.integer("data_type", 0, 8, 2);
-    if (type == 6) {
-      r.error(root["sensor"]["data_type"], "sensor.data_type", "a point data type (0-5, 7, 8)",
-              "'6' (IMU)");
-    }
-    s.data_type = static_cast<driver::DataType>(type);
+    s.data_type = read_data_type(sensor, "data_type");
     s.sensor.record_interval_ns = driver::layout_of(s.data_type).record_interval_ns;
     s.sensor.t0_ns = sensor.integer("t0_ns", 0, INT64_MAX / 2, s.sensor.t0_ns);
     MapView pattern(r, sensor.node("pattern", true, "a map"), "sensor.pattern");
@@ -404,6 +423,13 @@ void read_document(Reader& r, const YAML::Node& root, SuiteSpec& s) {
       r.error(tracks[i]["scene"], path + ".scene",
               "the name of a scene under scenes:", Reader::text(tracks[i]["scene"]));
     track.duration_s = t.number("duration_s", 0.01, 3600.0, 10.0);
+    track.known_start_s = t.optional_number("known_start_s", 0.0, track.duration_s);
+    if (t.has("sensor")) {
+      MapView ts(r, t.node("sensor", false, "a map"), path + ".sensor");
+      if (ts.ok()) read_track_sensor(ts, track.sensor);
+    } else {
+      t.mark("sensor");
+    }
     const YAML::Node uav = t.node("uav", true, "a map, or none");
     if (uav.IsScalar() && uav.Scalar() == "none") {
       track.uav.present = false;

@@ -19,8 +19,10 @@ double TrackSimulator::record_time_s(std::int64_t k) const {
 Firing TrackSimulator::fire(std::int64_t k) {
   const double t = record_time_s(k);
   const int line = static_cast<int>(k % std::max(1, sensor_.pattern.lines));
-  Firing f = horizon::fire(sensor_.noise, scene_, pattern_.angles(t, line), t, rng_);
+  Firing f =
+      horizon::fire(sensor_.noise, scene_, pattern_.angles(t, line), t, rng_, sensor_.returns);
   f.point.t_ns = record_time_ns(k);
+  f.second.t_ns = f.point.t_ns;
   return f;
 }
 
@@ -33,6 +35,7 @@ void VisibilityCounter::add(double t_s, const Firing& f) {
   ++facts_.firings;
   if (f.point.x != 0.0F || f.point.y != 0.0F || f.point.z != 0.0F) ++facts_.returns;
   if (f.on_uav) ++facts_.uav_points_per_scan[scan];
+  if (f.second_on_uav) ++facts_.uav_points_per_scan[scan];
   if (f.uav_blocked) ++blocked_[scan];
 }
 

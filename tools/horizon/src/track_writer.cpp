@@ -77,14 +77,19 @@ TrackResult write_track(const SuiteSpec& suite, const TrackSpec& track, const st
     r.error = track.name + ": " + error;
     return r;
   }
-  const driver::PacketLayout& layout = driver::layout_of(suite.data_type);
+  const driver::DataType data_type = track.sensor.data_type.value_or(suite.data_type);
+  const driver::PacketLayout& layout = driver::layout_of(data_type);
   if (layout.format == driver::PointFormat::imu) {
     r.error = "data type 6 (IMU) carries no points";
     return r;
   }
   SensorConfig sensor = suite.sensor;
   sensor.record_interval_ns = layout.record_interval_ns;
+  sensor.returns = static_cast<int>(layout.returns_per_record);
+  if (track.sensor.t0_ns) sensor.t0_ns = *track.sensor.t0_ns;
   const std::uint64_t track_seed_value = track_seed(seed, track.name);
+  // Datagrams lost on the way draw from a stream of their own: the points stay the same.
+  Rng datagram_loss(track_seed_value ^ 0x9E3779B97F4A7C15ULL);
   TrackSimulator sim(sensor, *scene, track_seed_value);
   VisibilityCounter visibility(*scene);
 
@@ -106,15 +111,19 @@ TrackResult write_track(const SuiteSpec& suite, const TrackSpec& track, const st
     for (std::int64_t i = 0; i < per_packet; ++i) {
       const Firing f = sim.fire(k0 + i);
       visibility.add(sim.record_time_s(k0 + i), f);
-      // Multi-return types: the first return is the surface, the others stay empty.
+      // Multi-return types: the first and second returns (sensor_model.hpp); a third stays empty.
       for (std::size_t j = 0; j < returns; ++j) {
         core::Point& slot = points[static_cast<std::size_t>(i) * returns + j];
-        slot = j == 0 ? f.point : core::Point{};
+        slot = j == 0 ? f.point : j == 1 ? f.second : core::Point{};
         slot.t_ns = f.point.t_ns;
       }
     }
-    const auto header = driver::make_packet_header(suite.data_type, driver::TimestampType::none,
-                                                   sim.record_time_ns(k0));
+    if (track.sensor.packet_loss > 0.0 && datagram_loss.uniform() < track.sensor.packet_loss) {
+      ++r.packets_lost;
+      continue;
+    }
+    const auto header =
+        driver::make_packet_header(data_type, track.sensor.timestamp, sim.record_time_ns(k0));
     if (!header) {
       r.error = "packet header: " + std::string(driver::to_string(header.error()));
       return r;
@@ -188,8 +197,12 @@ TrackResult write_track(const SuiteSpec& suite, const TrackSpec& track, const st
       "  \"duration_s\": %.3f,\n  \"sensor_t0_ns\": %lld,\n  \"capture_t0_ns\": %lld,\n"
       "  \"data_type\": %d,\n  \"record_interval_ns\": %lld,\n  \"scan_period_s\": %.3f,\n",
       track.duration_s, static_cast<long long>(sensor.t0_ns),
-      static_cast<long long>(suite.capture_t0_ns), static_cast<int>(suite.data_type),
+      static_cast<long long>(suite.capture_t0_ns), static_cast<int>(data_type),
       static_cast<long long>(sensor.record_interval_ns), VisibilityCounter::kScanS);
+  std::fprintf(f,
+               "  \"timestamp_type\": %d,\n  \"packet_loss\": %.4f,\n  \"packets_lost\": %llu,\n",
+               static_cast<int>(track.sensor.timestamp), track.sensor.packet_loss,
+               static_cast<unsigned long long>(r.packets_lost));
   std::fprintf(f,
                "  \"truth_rate_hz\": %.1f,\n  \"packets\": %llu,\n  \"firings\": %llu,\n"
                "  \"returns\": %llu,\n",
@@ -214,6 +227,7 @@ TrackResult write_track(const SuiteSpec& suite, const TrackSpec& track, const st
     std::fprintf(f, "  \"first_visible_s\": %.3f,\n", *v.first_visible_s);
   else
     std::fprintf(f, "  \"first_visible_s\": null,\n");
+  if (track.known_start_s) std::fprintf(f, "  \"known_start_s\": %.3f,\n", *track.known_start_s);
   std::fprintf(
       f, "  \"hidden_intervals_s\": %s,\n  \"occluded_intervals_s\": %s,\n",
       json_intervals(track.uav.present ? track.uav.hidden : std::vector<Interval>{}).c_str(),

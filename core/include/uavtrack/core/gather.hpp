@@ -3,6 +3,7 @@
 // age.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "uavtrack/core/scan_window.hpp"
 #include "uavtrack/core/weighting.hpp"
@@ -19,6 +20,19 @@ struct GatherQuery {
   double horizon_s = 0.01;  // span of the window, for linear decay
 };
 
+// The paper's measurement: the weighted mean of every point in the search region.
 WeightedMean gather(const ScanWindow& window, const GatherQuery& q, const WeightingConfig& w);
+
+// One point of the search region, kept for the association that chooses among them.
+struct GatheredPoint {
+  Eigen::Vector3f offset;  // from the query's centre, moved along the predicted velocity to t_scan
+  Point point;
+  float weight = 1.0F;  // decay weight
+  float age_s = 0.0F;
+};
+
+// The points of the search region, into out (cleared first; its memory is reused).
+void gather_points(const ScanWindow& window, const GatherQuery& q, const WeightingConfig& w,
+                   std::vector<GatheredPoint>& out);
 
 }  // namespace uavtrack::core

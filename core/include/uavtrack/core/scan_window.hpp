@@ -5,10 +5,12 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "uavtrack/core/scan.hpp"
 #include "uavtrack/core/scan_grid.hpp"
+#include "uavtrack/core/static_scene.hpp"
 
 namespace uavtrack::core {
 
@@ -17,6 +19,7 @@ struct PointCounters {
   std::uint64_t non_finite = 0;      // NaN or inf coordinates
   std::uint64_t no_return = 0;       // (0,0,0): the sensor saw nothing
   std::uint64_t outside_region = 0;  // valid, but too far from the track to be searched
+  std::uint64_t static_scene = 0;    // in the region, but on learnt static structure or the ground
 };
 
 // Where points are worth indexing: a sphere around the track, wide enough for the track's motion
@@ -24,6 +27,10 @@ struct PointCounters {
 struct IndexRegion {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius_m = 0.0;
+  // Points of static structure are left out too: in a static voxel of this scene, or lower than
+  // below_z (the ground under the track plus a margin).
+  const StaticScene* scene = nullptr;
+  float below_z = -std::numeric_limits<float>::infinity();
 };
 
 // True for a point the tracker can use; counts the reason when it cannot (rejections only).
@@ -60,6 +67,8 @@ class ScanWindow {
   const PointCounters& counters() const { return counters_; }
 
  private:
+  std::size_t drop_static(std::size_t kept, const IndexRegion& region);
+
   std::vector<Entry> entries_;
   std::vector<Point> staging_;
   int newest_ = -1;

@@ -16,11 +16,15 @@ enum class TrackStatus : std::uint8_t {
 };
 const char* to_string(TrackStatus s);
 
+// Why a track ended (status lost).
+enum class EndReason : std::uint8_t { none, no_points, background, diverged };
+const char* to_string(EndReason r);
+
 struct EstimatorReport {
   bool active = false;     // this estimator runs in the configured tracker
   bool measured = false;   // it had a measurement this scan that passed the gate
   int window_scans = 0;    // window length used for this scan
-  int points = 0;          // points gathered
+  int points = 0;          // points gathered (uav_mode: inside the UAV-sized group)
   double nis = 0.0;        // normalised innovation squared of its measurement
   bool gated_out = false;  // it had a measurement, but the gate refused it
 };
@@ -29,6 +33,7 @@ struct TrackState {
   TimeNs t_ns = 0;
   std::uint64_t scan_index = 0;  // scans accepted since construction
   TrackStatus status = TrackStatus::waiting;
+  EndReason end_reason = EndReason::none;  // set on the scan the track is lost
   bool scan_rejected = false;  // the scan was older than the previous one; nothing else changed
   bool has_estimate = false;   // position, velocity and covariance are valid
   Eigen::Vector3d position = Eigen::Vector3d::Zero();

@@ -3,6 +3,7 @@
 // diverged or incomplete ('N/A' in the tables).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <span>
 #include <string>
@@ -26,8 +27,21 @@ struct ErrorRule {
 };
 std::string describe(const ErrorRule& r);
 
+// The error split along the sensor's line of sight to the truth (the sensor at the origin):
+// radial (positive: beyond the UAV), horizontal-tangential (positive: to the left of the line of
+// sight, seen from above) and vertical (the third axis, positive upwards). A LiDAR sees the near
+// side of the UAV, so a bias shows as a negative mean radial error.
+struct ErrorComponents {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // radial, tangential, vertical, m
+  Eigen::Vector3d rms = Eigen::Vector3d::Zero();
+};
+
+// The line-of-sight axes at a truth position p: rows radial, tangential, vertical (orthonormal).
+Eigen::Matrix3d line_of_sight_axes(const Eigen::Vector3d& p);
+
 struct TrackError {
   double rmse_m = 0.0;
+  ErrorComponents components;
   double max_error_m = 0.0;
   double completeness = 0.0;  // states matched / states expected over the truth's span, at most 1
   std::size_t matched = 0;    // estimates inside the truth's span

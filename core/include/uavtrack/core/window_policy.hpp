@@ -15,12 +15,19 @@ struct WindowRange {
 ConfigErrors validate(const WindowRange& r, const std::string& prefix, int capacity);
 
 struct WindowPolicyConfig {
-  double points_at_4m = 40.0;      // N_4: points on the UAV in one scan at 4 m
+  // N_4: points on the UAV in one scan at 4 m. 7.5: a 0.45 m quadrotor seen by the Horizon (the
+  // simulator gives 7.49; the independent captures of 0.1-0.3 points per scan at 20-35 m give the
+  // same through Eq. 5).
+  double points_at_4m = 7.5;
   double min_points = 4.0;         // the window must still hold this many points at d_max
   double uav_size_m = 0.4;         // largest dimension of the UAV
   double max_blur_fraction = 0.5;  // motion over the window at most this fraction of the UAV size
   double scan_period_s = 0.01;
   bool speed_term = true;  // false: distance only, as in the paper's Eq. 4
+  // The speed term never shortens a window below the scans that are expected to hold min_points
+  // returns at the UAV's range (Eq. 5): a far UAV's few points are not thrown away for blur that
+  // the motion-compensated search takes out.
+  bool hold_min_points = true;
 };
 ConfigErrors validate(const WindowPolicyConfig& c, const std::string& prefix = "window_policy");
 
@@ -37,7 +44,11 @@ double distance_window(const WindowRange& r, double distance_m, double d_max);
 // Longest window whose motion blur speed * I * T stays within max_blur_fraction * uav_size.
 double speed_window(const WindowPolicyConfig& c, double speed_mps);
 
-// The window length to use: min(Eq. 4, speed bound), rounded, clamped to [I_min, I_max].
+// Scans expected to hold min_points returns at distance_m (Eq. 5).
+double scans_for_min_points(const WindowPolicyConfig& c, double distance_m);
+
+// The window length to use: min(Eq. 4, speed bound), at least scans_for_min_points when
+// hold_min_points (never above Eq. 4), rounded, clamped to [I_min, I_max].
 int window_length(const WindowPolicyConfig& c, const WindowRange& r, double distance_m,
                   double speed_mps);
 

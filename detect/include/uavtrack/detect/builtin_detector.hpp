@@ -4,12 +4,12 @@
 // person (whose feet join the floor), no taller than a UAV (a far person's body parts are
 // sampled too sparsely to join into one cluster, but their voxels still join into one tall
 // group), its motion-compensated size that of the UAV, its lowest point clear of the ground below
-// it. Once a background model of the static scene has been learnt over the first images, groups
-// made of background are dropped too (static clutter). When an image holds no candidate, the
-// small groups' points are clustered again more loosely, joining the fragments of a fast UAV's
-// sparse streak. When there is still none, the sparse points of the last second (a far UAV's few
-// returns) are searched for a straight track of constant velocity (sparse_track.hpp). A candidate
-// must be seen at consistent places in confirm_images consecutive images.
+// it. Once the static scene (the tracker's, learnt online, or the detector's own) has learnt for a
+// few seconds, groups made of background are dropped too (static clutter). When an image holds no
+// candidate, the small groups' points are clustered again more loosely, joining the fragments of a
+// fast UAV's sparse streak. When there is still none, the sparse points of the last second (a far
+// UAV's few returns) are searched for a straight track of constant velocity (sparse_track.hpp). A
+// candidate must be seen at consistent places in confirm_images consecutive images.
 
 #include <deque>
 #include <memory>
@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "uavtrack/detect/background_model.hpp"
+#include "uavtrack/core/static_scene.hpp"
 #include "uavtrack/detect/box_to_3d.hpp"
 #include "uavtrack/detect/detector.hpp"
 #include "uavtrack/detect/sparse_track.hpp"
@@ -25,7 +25,11 @@
 namespace uavtrack::detect {
 
 struct BuiltinDetectorConfig {
-  BackgroundConfig background;
+  // The static scene: the tracker's, shared (use_static_scene), or else one of the detector's own
+  // with these parameters, learnt from the images. Its answers are used once it has learnt for
+  // background_after_s.
+  core::StaticSceneConfig scene;
+  double background_after_s = 3.0;
   ClusterConfig cluster{0.2, 8};  // a small UAV returns few points: 8 over 30 scans
   UavSizeConfig uav;
   double group_voxel_m = 0.2;    // voxels joined by their 26 neighbours into groups
@@ -47,13 +51,16 @@ struct BuiltinDetectorConfig {
   double streak_min_speed_mps = 3.0;
   // When there is still no candidate: the points of the last sparse.window_s that belonged to
   // groups too small to judge alone (under twice cluster.min_points, not tall, clear of the
-  // ground, nowhere the scene was seen twice while the background was learnt) are searched for a
+  // ground, nowhere the static scene saw points again and again) are searched for a
   // track of constant velocity; its position now goes through the same checks, and no other
   // remembered point may move along within isolation_m of it.
   SparseTrackConfig sparse;
   double max_background_fraction = 0.5;  // learnt model: a group mostly background is static
-  int confirm_images = 2;                // consecutive images with a consistent candidate
-  double confirm_distance_m = 0.5;       // between the prediction and the next candidate
+  // Points in static voxels are left out before grouping (once the background is ready), so that
+  // a UAV flying beside a wall or a pole is a group of its own.
+  bool subtract_static = true;
+  int confirm_images = 2;           // consecutive images with a consistent candidate
+  double confirm_distance_m = 0.5;  // between the prediction and the next candidate
 };
 core::ConfigErrors validate(const BuiltinDetectorConfig& c);
 
@@ -89,7 +96,8 @@ class BuiltinDetector final : public Detector {
   std::string_view name() const override { return "builtin"; }
 
   const BuiltinCounters& counters() const { return counters_; }
-  const BackgroundModel& background() const { return background_; }
+  void use_static_scene(const core::StaticScene* scene) override;
+  const core::StaticScene& scene() const { return *scene_; }
   // The candidates of the last image that passed every check but confirmation (for drawing).
   const std::vector<Detection>& candidates() const { return candidates_; }
   // The clusters of the last image that were rejected, and why.
@@ -115,9 +123,12 @@ class BuiltinDetector final : public Detector {
   bool ground_at(const Eigen::Vector3d& p, double& ground) const;
   std::optional<Detection> confirm(core::TimeNs t_ns);
 
+  bool background_ready() const { return scene_->learnt_s() + 1e-9 >= c_.background_after_s; }
+
   BuiltinDetectorConfig c_;
-  BackgroundModel background_;
-  core::TimeNs learnt_until_ns_ = 0;  // points up to here were learnt (images overlap)
+  core::StaticScene own_scene_;
+  const core::StaticScene* scene_ = &own_scene_;  // own_scene_, or the tracker's
+  core::TimeNs learnt_until_ns_ = 0;              // points up to here were learnt (images overlap)
   bool learnt_any_ = false;
   std::unique_ptr<Scratch> s_;
   struct RememberedPoint {

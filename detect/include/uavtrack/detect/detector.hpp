@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "uavtrack/core/static_scene.hpp"
 #include "uavtrack/detect/detection.hpp"
 #include "uavtrack/detect/range_image.hpp"
 
@@ -14,10 +15,13 @@ namespace uavtrack::detect {
 class Detector {
  public:
   virtual ~Detector() = default;
-  // image.points() are the integrated points it was built from. A stateful detector (a
-  // background model) may learn from every image it is given.
+  // image.points() are the integrated points it was built from. A stateful detector (its own
+  // static scene) may learn from every image it is given.
   virtual std::optional<Detection> detect(const RangeImage& image) = 0;
   virtual std::string_view name() const = 0;
+  // The static scene the tracker learns, shared with a detector that uses one (it must outlive
+  // the detector's use); nullptr: the detector learns its own from the images, if it needs one.
+  virtual void use_static_scene(const core::StaticScene* /*scene*/) {}
 };
 
 }  // namespace uavtrack::detect

@@ -12,11 +12,18 @@
 // device still counts us as its host (sampling is started again); a broadcast means it has
 // dropped us or restarted (a new handshake). A broadcast from the device while streaming also
 // means it restarted, and leads to a new handshake.
+//
+// Once connected, the session is bound to the device's endpoints: ACKs and pushes only from its
+// command port or the broadcast's source, data only from the device's address and, per kind
+// (points, IMU), the source port of the first data packet. A broadcast with the device's code from
+// anywhere else is counted and reported once, and taken only when the device itself has gone silent
+// (lost).
 
 #include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -67,6 +74,7 @@ struct SessionConfig {
 struct DeviceInfo {
   std::string broadcast_code;
   DeviceType type = DeviceType::horizon;
+  Endpoint broadcast_source;               // where its broadcasts, ACKs and pushes come from
   Endpoint command_endpoint;               // where commands go
   std::optional<Ipv4> host_ip;             // what the handshake announced
   std::array<std::uint8_t, 4> firmware{};  // AA.BB.CC.DD once queried
@@ -78,15 +86,16 @@ std::string_view to_string(LostReason reason);
 
 struct SessionEvent {
   enum class Kind : std::uint8_t {
-    device_found,      // a matching broadcast: handshaking
-    connected,         // handshake acknowledged
-    streaming,         // setup done, sampling started
-    lost,              // device lost (see reason)
-    reconnected,       // streaming again after a loss (text says how)
-    device_restarted,  // the connected device broadcast again: it restarted or dropped us
-    command_failed,    // a setup command was refused or timed out (text says which)
-    status_changed,    // the status word changed
-    abnormal_status,   // the device pushed an abnormal-status message
+    device_found,       // a matching broadcast: handshaking
+    connected,          // handshake acknowledged
+    streaming,          // setup done, sampling started
+    lost,               // device lost (see reason)
+    reconnected,        // streaming again after a loss (text says how)
+    device_restarted,   // the connected device broadcast again: it restarted or dropped us
+    foreign_broadcast,  // the first broadcast with the device's code from elsewhere: ignored
+    command_failed,     // a setup command was refused or timed out (text says which)
+    status_changed,     // the status word changed
+    abnormal_status,    // the device pushed an abnormal-status message
   };
   Kind kind = Kind::device_found;
   SessionState state = SessionState::searching;  // state after the event
@@ -99,16 +108,18 @@ std::string_view to_string(SessionEvent::Kind kind);
 struct SessionStats {
   std::uint64_t point_packets = 0;
   std::uint64_t imu_packets = 0;
-  std::uint64_t points = 0;                // decoded point slots, empty ones included
-  std::uint64_t returns = 0;               // points that are not (0, 0, 0)
-  std::uint64_t foreign_datagrams = 0;     // data not from the connected device: dropped
-  std::uint64_t malformed_datagrams = 0;   // from the device, but not decodable: dropped
-  std::uint64_t timestamp_gaps = 0;        // jumps in sensor time over 1.8 packet intervals
-  std::uint64_t missing_packets = 0;       // packets those gaps stand for
-  std::uint64_t out_of_order_packets = 0;  // sensor time before the previous packet's
-  std::uint64_t duplicate_packets = 0;     // sensor time equal to the previous packet's
-  std::uint64_t clock_resets = 0;          // sensor time jumped back by more than 0.5 s
-  std::uint64_t handshakes = 0;            // acknowledged handshakes
+  std::uint64_t points = 0;   // decoded point slots, empty ones included
+  std::uint64_t returns = 0;  // points that are not (0, 0, 0)
+  // Data not from the connected device, dropped: foreign_no_device + foreign_other_address +
+  // foreign_other_port.
+  std::uint64_t foreign_datagrams = 0;
+  std::uint64_t foreign_no_device = 0;      // no device connected yet
+  std::uint64_t foreign_other_address = 0;  // from another address than the device's
+  std::uint64_t foreign_other_port = 0;     // from the device's address, another source port
+  std::uint64_t foreign_control = 0;        // on the command port, not from the device's endpoint
+  std::uint64_t foreign_broadcasts = 0;     // the device's code from elsewhere while it is alive
+  std::uint64_t malformed_datagrams = 0;    // from the device, but not decodable: dropped
+  std::uint64_t handshakes = 0;             // acknowledged handshakes
   std::uint64_t losses = 0;
   std::uint64_t reconnects = 0;
   std::uint64_t command_timeouts = 0;
@@ -147,7 +158,14 @@ class SessionLogic {
   // may share the data port; they are told apart by data type.
   void set_host_ports(std::uint16_t data_port, std::uint16_t cmd_port, std::uint16_t imu_port);
 
-  // A datagram on the broadcast port. `local_ip`: the host's address towards `from`.
+  // The host's address towards a device, asked for only when a handshake begins (finding it may
+  // cost a socket: not something to do for every datagram a stranger sends).
+  using LocalAddressOf = std::function<std::optional<Ipv4>(const Endpoint& device)>;
+  // A datagram on the broadcast port.
+  void on_broadcast_datagram(SteadyTime now, const Endpoint& from,
+                             std::span<const std::uint8_t> datagram,
+                             const LocalAddressOf& local_ip_of, DatagramSink& out);
+  // The same with the local address known beforehand.
   void on_broadcast_datagram(SteadyTime now, const Endpoint& from,
                              std::span<const std::uint8_t> datagram, std::optional<Ipv4> local_ip,
                              DatagramSink& out);
@@ -193,7 +211,8 @@ class SessionLogic {
 
   bool matches(const BroadcastMessage& message, const Endpoint& from) const;
   void begin_handshake(SteadyTime now, const BroadcastMessage& message, const Endpoint& from,
-                       std::optional<Ipv4> local_ip, DatagramSink& out);
+                       const LocalAddressOf& local_ip_of, DatagramSink& out);
+  bool from_elsewhere(const BroadcastMessage& message, const Endpoint& from);
   void send_step(SteadyTime now, Step step, int attempts, DatagramSink& out);
   void advance(SteadyTime now, Step after, DatagramSink& out);
   void on_ack(SteadyTime now, const FrameView& frame, DatagramSink& out);
@@ -203,7 +222,7 @@ class SessionLogic {
   void declare_lost(SteadyTime now, LostReason reason);
   void give_up_setup(SteadyTime now, std::string_view what);
   void update_status(std::uint32_t word);
-  void track_time(const PointPacket& packet);
+  bool from_device_data_port(const Endpoint& from, bool imu) const;
   template <class M>
   std::uint16_t send(const M& message, DatagramSink& out);
   void emit(SessionEvent::Kind kind, std::string text);
@@ -235,13 +254,10 @@ class SessionLogic {
   std::optional<TimestampType> timestamp_type_;
   std::optional<ReturnMode> return_mode_;
 
-  // Sensor-time gap detection on the point stream.
-  std::optional<core::TimeNs> last_packet_time_;
-  std::int64_t last_packet_span_ns_ = 0;
-  // The last gap, so that a late packet inside it is not counted as missing.
-  core::TimeNs gap_begin_ns_ = 0;
-  core::TimeNs gap_end_ns_ = 0;
-  std::uint64_t gap_missing_ = 0;
+  // Source ports of the device's point and IMU data, bound at the first packet of each.
+  std::optional<std::uint16_t> point_source_port_;
+  std::optional<std::uint16_t> imu_source_port_;
+  bool foreign_broadcast_reported_ = false;  // since the last handshake
   std::optional<std::uint32_t> last_pushed_word_;
 
   SessionStats stats_;

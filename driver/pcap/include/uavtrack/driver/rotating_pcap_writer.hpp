@@ -1,6 +1,8 @@
 #pragma once
 // A pcap writer that starts a new file when the current one reaches a size or an age:
-// BASE-0000.pcap, BASE-0001.pcap, ... (or just the given name without rotation).
+// BASE-0000.pcap, BASE-0001.pcap, ... (or just the given name without rotation). A failed write
+// (see PcapWriter) or a file that cannot be opened ends the writing: ok() turns false and error()
+// says why; the files written stay readable.
 
 #include <cstdint>
 #include <memory>
@@ -21,10 +23,12 @@ class RotatingPcapWriter {
   bool ok() const { return writer_ && writer_->ok(); }
   const std::string& error() const { return error_; }
   bool write(std::int64_t t_ns, const UdpDatagram& d);
-  void flush();
+  bool flush();
+  // Closes the current file; false (error() says why) if any write failed.
+  bool close();
   const std::string& current_path() const { return current_; }
   std::uint64_t files() const { return files_; }
-  std::uint64_t records() const { return records_; }
+  std::uint64_t records() const { return records_; }  // in the files, as written
 
  private:
   bool open_next();

@@ -12,6 +12,11 @@
 // - No return: (0, 0, 0), reflectivity 0, tag 0, as the real sensor sends.
 // - False alarms (false_alarm_probability per firing): a faint point at a random range short of
 //   the surface, tagged as intensity noise.
+// - Dual return (two returns per firing): the first return as above, and a second one. Where the
+//   beam met a part that lets light through (a rotor disc), the second is the surface behind it;
+//   elsewhere it is the same surface measured again (its own range noise): a single target gives
+//   two returns, so the UAV returns twice the points. Its draws come after the first return's,
+//   so a single-return capture is the same with or without this model.
 // Tag byte (protocol §4.5): bits 5-4 the return number, 1 for the first object; bits 3-2 = 01 for
 // a false alarm (high confidence of intensity noise); spatial-noise bits 1-0 are left 0.
 
@@ -39,8 +44,10 @@ inline constexpr std::uint8_t kTagFirstReturn = 0x10;
 inline constexpr std::uint8_t kTagIntensityNoise = 0x04;
 
 struct Firing {
-  core::Point point;         // (0, 0, 0) for no return; t_ns left to the caller
-  bool on_uav = false;       // the return is on the UAV
+  core::Point point;    // (0, 0, 0) for no return; t_ns left to the caller
+  core::Point second;   // dual return only: the second return, or (0, 0, 0)
+  bool on_uav = false;  // the return is on the UAV
+  bool second_on_uav = false;
   bool uav_blocked = false;  // the beam would have met the UAV but something nearer blocked it
 };
 
@@ -49,8 +56,8 @@ double reflectance(std::uint8_t reflectivity);
 // Detection range for a surface of this reflectivity met at this incidence cosine.
 double detection_range(const SensorNoiseConfig& c, std::uint8_t reflectivity, double cos_incidence);
 
-// One firing along `angles` at t_s.
+// One firing along `angles` at t_s; returns: 1, or 2 for the dual-return data types.
 Firing fire(const SensorNoiseConfig& c, const Scene& scene, const BeamAngles& angles, double t_s,
-            Rng& rng);
+            Rng& rng, int returns = 1);
 
 }  // namespace uavtrack::horizon

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "uavtrack/driver/packet_layout.hpp"
+#include "uavtrack/driver/timestamp.hpp"
 #include "uavtrack/horizon/scene.hpp"
 #include "uavtrack/horizon/track_simulator.hpp"
 #include "uavtrack/horizon/trajectory.hpp"
@@ -55,12 +56,26 @@ struct UavSpec {
   std::vector<Interval> hidden;  // the UAV is taken out of the scene (a forced loss)
 };
 
+// What one track changes of the suite's sensor.
+struct TrackSensor {
+  std::optional<driver::DataType> data_type;  // e.g. dual return (4 or 5)
+  driver::TimestampType timestamp = driver::TimestampType::none;
+  std::optional<std::int64_t> t0_ns;  // sensor clock at t = 0 (PTP: ns of the PTP timescale)
+  double packet_loss = 0.0;           // share of data datagrams lost on the way
+};
+
 struct TrackSpec {
   std::string name;
   std::string description;
   std::string scene;  // a key of SuiteSpec::scenes
   double duration_s = 10.0;
   UavSpec uav;
+  TrackSensor sensor;
+  // Where an evaluation starts the track from the truth, s from the track start; unset: where
+  // the UAV is first visible (VisibilityFacts::first_visible_s). For a UAV far enough that it
+  // returns less than a point per scan, which "first visible" (3 returns in 0.1 s) only sees
+  // nearer.
+  std::optional<double> known_start_s;
 };
 
 struct SuiteSpec {

@@ -20,6 +20,7 @@ struct SensorConfig {
   SensorNoiseConfig noise;
   std::int64_t record_interval_ns = 4'167;  // the data type's (Horizon: 240,000 records/s)
   core::TimeNs t0_ns = 1'000'000'000;       // sensor time of the track's t = 0
+  int returns = 1;                          // per firing: 2 for the dual-return data types
 };
 
 class TrackSimulator {

@@ -18,7 +18,8 @@ TrackFiles track_files(const std::string& dir, const std::string& name);
 struct TrackResult {
   bool ok = false;
   std::string error;
-  std::uint64_t packets = 0;
+  std::uint64_t packets = 0;       // written
+  std::uint64_t packets_lost = 0;  // left out (TrackSensor::packet_loss)
   std::uint64_t pcap_bytes = 0;
   std::uint64_t truth_lines = 0;
   VisibilityFacts facts;

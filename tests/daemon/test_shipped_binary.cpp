@@ -1,0 +1,52 @@
+// The `uavtrack` users install is only the product: no benchmark subcommand, and the global
+// operator new is the C++ library's, not the benchmarks' allocation counter; the benchmarks run
+// from `uavtrack-bench` beside it.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct Output {
+  int exit_code = -1;
+  std::string text;
+};
+
+Output run(const std::string& command) {
+  Output o;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) o.text += buf.data();
+  const int status = ::pclose(p);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("uavtrack has no bench subcommand and does not replace operator new") {
+  const Output help = run(std::string(UAVTRACK_BINARY) + " --help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.text.find("replay") != std::string::npos);
+  CHECK(help.text.find("bench") == std::string::npos);
+  CHECK(run(std::string(UAVTRACK_BINARY) + " bench tracker").exit_code != 0);
+  // A definition of operator new(unsigned long) in the program itself ('T'), not an import.
+  const Output symbols = run("nm -C " + std::string(UAVTRACK_BINARY));
+  REQUIRE(symbols.exit_code == 0);
+  CHECK(symbols.text.find(" T operator new(unsigned long)") == std::string::npos);
+  const Output bench_symbols = run("nm -C " + std::string(UAVTRACK_BENCH_BINARY));
+  CHECK(bench_symbols.text.find(" T operator new(unsigned long)") != std::string::npos);
+}
+
+TEST_CASE("uavtrack-bench runs the tracker benchmark and counts allocations") {
+  const Output r =
+      run(std::string(UAVTRACK_BENCH_BINARY) + " tracker --scans 10 --reference-scans 5 --json");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.text.find("\"allocs_per_scan\"") != std::string::npos);
+  CHECK(r.text.find("\"dual_us_median\"") != std::string::npos);
+}
