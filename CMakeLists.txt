@@ -12,15 +12,18 @@ endif()
 option(UAVTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UAVTRACK_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(UAVTRACK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# On in the presets and CI, where we develop; off in a user's plain build, so that a compiler's
+# false positive cannot stop a release build.
+option(UAVTRACK_WERROR "Treat compiler warnings as errors" OFF)
 
 if(UAVTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Warnings are errors on our own targets (not on generated or third-party code).
+# Warnings on our own targets (not on generated or third-party code); errors with UAVTRACK_WERROR.
 function(uavtrack_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${UAVTRACK_WERROR}>:-Werror>)
 endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -155,6 +155,11 @@ void add_pipeline(CLI::App& bench) {
   c->add_option("--soak-rate", a->options.soak_rate_scale, "Packet rate of the soak, x nominal")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
+  c->add_flag("--searching", a->options.searching,
+              "No track: the detector searches all the time (every track it starts is dropped)");
+  c->add_option("--handoff-scans", a->options.handoff_scans,
+                "With --searching: detect.handoff_scans (0: detection on the tracker thread)")
+      ->check(CLI::Range(0, 999));
   c->add_flag("--json", a->json, "One JSON object on stdout");
   c->callback([a] {
     const PipelineBenchResult r = run_pipeline_bench(a->options);

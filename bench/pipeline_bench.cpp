@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "daemon_config.hpp"
+#include "detection_config.hpp"
 #include "lcm_publishers.hpp"
 #include "live_ingest.hpp"
 #include "uavtrack/driver/emulator/demo_scene.hpp"
@@ -169,6 +170,17 @@ class TrackStarter final : public pipeline::StateSink {
   bool asked_ = false;
 };
 
+// Searching: drops every track the detector starts, so that it goes on searching.
+class TrackDropper final : public pipeline::StateSink {
+ public:
+  pipeline::TrackingPipeline* pipe = nullptr;
+  void on_state(const pipeline::PublishedState& s) override {
+    const bool none =
+        s.state.status == core::TrackStatus::waiting || s.state.status == core::TrackStatus::lost;
+    if (!none && pipe != nullptr) pipe->command_reset();
+  }
+};
+
 // The states as a subscriber sees them, on a thread of its own whose CPU is not the daemon's.
 class StateSubscriber {
  public:
@@ -197,14 +209,15 @@ class StateSubscriber {
       return 0.0;
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   }
-  // Latencies and tracking flags of states [from, to).
+  // Latencies of states [from, to), also of those without a track, and how many were tracking.
   void window(std::size_t from, std::size_t to, std::vector<std::int64_t>& latency,
-              std::uint64_t& tracking) const {
+              std::vector<std::int64_t>& untracked_latency, std::uint64_t& tracking) const {
     const std::lock_guard lock(mutex_);
     to = std::min(to, latency_ns_.size());
     tracking = 0;
     for (std::size_t i = from; i < to; ++i) {
       if (latency_ns_[i] >= 0) latency.push_back(latency_ns_[i]);
+      if (latency_ns_[i] >= 0 && !tracking_[i]) untracked_latency.push_back(latency_ns_[i]);
       tracking += tracking_[i] ? 1 : 0;
     }
   }
@@ -282,7 +295,8 @@ double percentile_ms(const std::vector<std::int64_t>& sorted, double q) {
 }
 
 PipelinePhaseResult run_phase(EmulatorChild& emulator, double seconds, double rate_scale,
-                              const std::string& url, std::string& error) {
+                              const PipelineBenchOptions& options, std::string& error) {
+  const std::string& url = options.lcm_url;
   PipelinePhaseResult r;
   r.seconds = seconds;
   r.rate_scale = rate_scale;
@@ -294,13 +308,22 @@ PipelinePhaseResult run_phase(EmulatorChild& emulator, double seconds, double ra
   const config::DaemonConfig defaults;
   lcm_io::LcmStatePublisher publisher(lcm, kStateChannel);
   TrackStarter starter{driver::emulator::DemoScene(scene_config())};
+  TrackDropper dropper;
   pipeline::PipelineConfig pc;
   pc.tracker = config::tracker_config(defaults);
   pc.scan = defaults.scan;
   pc.ring_blocks = defaults.ring_blocks;
   pc.wait_when_full = false;  // as live: a full ring drops
-  pipeline::TrackingPipeline pipe(pc, {&publisher, &starter});
+  if (options.searching) {
+    pc.detection = config::detection_config(defaults);
+    pc.detection.enabled = true;
+    if (options.handoff_scans >= 0) pc.detection.handoff_scans = options.handoff_scans;
+  }
+  pipeline::StateSink* control = options.searching ? static_cast<pipeline::StateSink*>(&dropper)
+                                                   : static_cast<pipeline::StateSink*>(&starter);
+  pipeline::TrackingPipeline pipe(pc, {&publisher, control});
   starter.pipe = &pipe;
+  dropper.pipe = &pipe;
   driver::DeviceSessionConfig sc;
   sc.broadcast_bind = sc.host_bind = "127.0.0.1";
   sc.broadcast_port = sc.cmd_port = sc.data_port = 0;
@@ -343,9 +366,14 @@ PipelinePhaseResult run_phase(EmulatorChild& emulator, double seconds, double ra
   subscriber.stop();
 
   std::vector<std::int64_t> latency;
+  std::vector<std::int64_t> untracked;
   latency.reserve(s1 - s0);
-  subscriber.window(s0, s1, latency, r.tracking_states);
+  subscriber.window(s0, s1, latency, untracked, r.tracking_states);
   std::sort(latency.begin(), latency.end());
+  std::sort(untracked.begin(), untracked.end());
+  r.untracked_latency_p99_ms = percentile_ms(untracked, 0.99);
+  r.untracked_latency_max_ms =
+      untracked.empty() ? 0.0 : 1e-6 * static_cast<double>(untracked.back());
   r.states = s1 - s0;
   r.latency_p50_ms = percentile_ms(latency, 0.5);
   r.latency_p99_ms = percentile_ms(latency, 0.99);
@@ -359,6 +387,7 @@ PipelinePhaseResult run_phase(EmulatorChild& emulator, double seconds, double ra
   r.lost_packets = c1.decoder.lost_packets_estimate - c0.decoder.lost_packets_estimate;
   r.emulator_skipped = sent.skipped;
   r.queue_high_water = c1.ring_high_water;
+  r.detection_runs = c1.detection.runs - c0.detection.runs;
   return r;
 }
 
@@ -370,7 +399,9 @@ void phase_json(std::ostringstream& o, const PipelinePhaseResult& p) {
       "%.0f, \"states\": %llu, \"tracking_states\": %llu, \"latency_p50_ms\": %.3f, "
       "\"latency_p99_ms\": %.3f, \"latency_max_ms\": %.3f, \"cpu_percent\": %.2f, "
       "\"ring_drops\": %llu, \"socket_drops\": %lld, \"decoder_rejects\": %llu, "
-      "\"lost_packets\": %llu, \"emulator_skipped\": %llu, \"queue_high_water\": %llu}",
+      "\"lost_packets\": %llu, \"emulator_skipped\": %llu, \"queue_high_water\": %llu, "
+      "\"detection_runs\": %llu, \"untracked_latency_p99_ms\": %.3f, "
+      "\"untracked_latency_max_ms\": %.3f}",
       p.seconds, p.rate_scale, static_cast<unsigned long long>(p.packets), p.packets_per_s,
       static_cast<unsigned long long>(p.states), static_cast<unsigned long long>(p.tracking_states),
       p.latency_p50_ms, p.latency_p99_ms, p.latency_max_ms, p.cpu_percent,
@@ -378,7 +409,9 @@ void phase_json(std::ostringstream& o, const PipelinePhaseResult& p) {
       static_cast<unsigned long long>(p.decoder_rejects),
       static_cast<unsigned long long>(p.lost_packets),
       static_cast<unsigned long long>(p.emulator_skipped),
-      static_cast<unsigned long long>(p.queue_high_water));
+      static_cast<unsigned long long>(p.queue_high_water),
+      static_cast<unsigned long long>(p.detection_runs), p.untracked_latency_p99_ms,
+      p.untracked_latency_max_ms);
   o << buf;
 }
 
@@ -395,11 +428,15 @@ PipelineBenchResult run_pipeline_bench(const PipelineBenchOptions& options) {
     r.error = "cannot fork the emulator";
     return r;
   }
-  r.nominal = run_phase(nominal_emulator, options.seconds, 1.0, options.lcm_url, r.error);
+  r.searching = options.searching;
+  r.handoff_scans = options.handoff_scans >= 0
+                        ? options.handoff_scans
+                        : config::detection_config(config::DaemonConfig{}).handoff_scans;
+  r.nominal = run_phase(nominal_emulator, options.seconds, 1.0, options, r.error);
   r.peak_rss_mb_nominal = peak_rss_mb();
   if (!r.error.empty()) return r;
-  r.soak = run_phase(soak_emulator, options.soak_seconds, options.soak_rate_scale, options.lcm_url,
-                     r.error);
+  r.soak =
+      run_phase(soak_emulator, options.soak_seconds, options.soak_rate_scale, options, r.error);
   r.peak_rss_mb = peak_rss_mb();
   return r;
 }
@@ -407,7 +444,8 @@ PipelineBenchResult run_pipeline_bench(const PipelineBenchOptions& options) {
 std::string to_json(const PipelineBenchResult& r) {
   std::ostringstream o;
   o << "{\"lcm_url\": \"" << r.lcm_url << "\", \"cpu_method\": \"" << kPipelineCpuMethod
-    << "\", \"rss_mb_before\": " << r.rss_mb_before
+    << "\", \"searching\": " << (r.searching ? "true" : "false")
+    << ", \"handoff_scans\": " << r.handoff_scans << ", \"rss_mb_before\": " << r.rss_mb_before
     << ", \"peak_rss_mb_nominal\": " << r.peak_rss_mb_nominal
     << ", \"peak_rss_mb\": " << r.peak_rss_mb << ", \"nominal\": ";
   phase_json(o, r.nominal);
@@ -416,6 +454,14 @@ std::string to_json(const PipelineBenchResult& r) {
   o << "}";
   return o.str();
 }
+
+namespace {
+std::string fixed3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+}  // namespace
 
 std::string to_text(const PipelineBenchResult& r) {
   char buf[4096];
@@ -452,7 +498,15 @@ std::string to_text(const PipelineBenchResult& r) {
       static_cast<unsigned long long>(s.decoder_rejects),
       static_cast<unsigned long long>(s.lost_packets),
       static_cast<unsigned long long>(s.emulator_skipped), s.cpu_percent, r.peak_rss_mb);
-  return buf;
+  std::string mode = "mode: tracking (a track is started on the demo target)\n";
+  if (r.searching)
+    mode = "mode: searching (init_mode detect, every track dropped again; detect.handoff_scans " +
+           std::to_string(r.handoff_scans) + "): " + std::to_string(n.detection_runs) +
+           " detection runs at the nominal rate, " + std::to_string(s.detection_runs) +
+           " in the soak; latency of the states without a track: p99 " +
+           fixed3(n.untracked_latency_p99_ms) + " ms, max " + fixed3(n.untracked_latency_max_ms) +
+           " ms (a state with a track is the scan a detection started it on)\n";
+  return mode + buf;
 }
 
 }  // namespace uavtrack::bench

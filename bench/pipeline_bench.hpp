@@ -15,6 +15,10 @@ struct PipelineBenchOptions {
   double soak_seconds = 60.0;  // at soak_rate_scale times the nominal packet rate
   double soak_rate_scale = 10.0;
   std::string lcm_url = "memq://";  // in-process: the benchmark touches no network
+  // Searching: no track is started; the detector runs (init_mode detect) and any track it starts
+  // is dropped again, so that every state is measured while the detector searches.
+  bool searching = false;
+  int handoff_scans = -1;  // detect.handoff_scans; -1: the configuration's default
 };
 
 struct PipelinePhaseResult {
@@ -34,11 +38,16 @@ struct PipelinePhaseResult {
   std::uint64_t lost_packets = 0;      // estimated from gaps in the sensor's timestamps
   std::uint64_t emulator_skipped = 0;  // packets the emulator could not send in time
   std::uint64_t queue_high_water = 0;  // blocks
+  std::uint64_t detection_runs = 0;
+  double untracked_latency_p99_ms = 0.0;  // states with no track (waiting or lost)
+  double untracked_latency_max_ms = 0.0;
 };
 
 struct PipelineBenchResult {
   std::string error;
   std::string lcm_url;
+  bool searching = false;
+  int handoff_scans = 0;
   PipelinePhaseResult nominal;
   PipelinePhaseResult soak;
   double rss_mb_before = 0.0;        // this process before the pipeline was built

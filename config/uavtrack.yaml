@@ -223,6 +223,11 @@ detect:
   integrate_scans: 30
   # ... and a detection run every this many scans while no track runs [1, 1000].
   every_scans: 10
+  # A run works on a thread of its own and its answer is taken this many scans later, so that
+  # the states of those scans go out on time; the start is moved on by the detected velocity.
+  # 0: the run works on the tracker thread and its answer is taken at once [0, 999]; at most
+  # every_scans - 1 is used.
+  handoff_scans: 3
   # The range image: pixels, field of view (deg), points beyond max_range_m left out (m), and the
   # pixel's weights of normalised distance and intensity [0, 1].
   image:

@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <string>
 
+#include "uavtrack/driver/protocol_constants.hpp"
+
 namespace uavtrack::daemon {
 
 struct DiscoverArgs {
   std::string bind = "127.0.0.1";
-  std::uint16_t port = 55000;
+  std::uint16_t port = driver::protocol::kHostBroadcastPort;
   double timeout_s = 2.0;
 };
 CLI::App* add_discover_command(CLI::App& app, DiscoverArgs& args);
@@ -17,10 +19,10 @@ int run_discover(const DiscoverArgs& args);
 
 struct EmulateArgs {
   std::string broadcast_address = "127.0.0.1";
-  std::uint16_t broadcast_port = 55000;
+  std::uint16_t broadcast_port = driver::protocol::kHostBroadcastPort;
   double broadcast_interval_s = 1.0;
   std::string device_ip = "127.0.0.1";
-  std::uint16_t cmd_port = 65000;
+  std::uint16_t cmd_port = driver::protocol::kDeviceCmdPort;
   std::string code = "EMU0HORIZON0001";
   double loss = 0.0;
   double reorder = 0.0;

@@ -16,6 +16,7 @@
 #include "uavtrack/driver/emulator/capture_packet_feed.hpp"
 #include "uavtrack/driver/emulator/demo_scene.hpp"
 #include "uavtrack/driver/emulator/emulator.hpp"
+#include "uavtrack/driver/protocol_constants.hpp"
 #include "uavtrack/horizon/horizon_point_feed.hpp"
 
 namespace uavtrack::daemon {
@@ -114,7 +115,8 @@ CLI::App* add_emulate_command(CLI::App& app, EmulateArgs& args) {
   cmd->add_flag("--allow-non-loopback", args.allow_non_loopback,
                 "Also send to addresses outside 127.0.0.0/8");
   cmd->add_option("--capture", args.capture,
-                  "Stream the point packets of this capture (pcap/pcapng, data port 56001)");
+                  "Stream the point packets of this capture (pcap/pcapng, data port " +
+                      std::to_string(driver::protocol::kHostDataPort) + ")");
   cmd->add_flag("--loop", args.loop, "With --capture or --suite: start again at its end");
   cmd->add_option("--suite", args.suite,
                   "Stream a track of this simulation suite (YAML), simulated as it is sent")

@@ -13,6 +13,7 @@
 #include "replay_command.hpp"
 #include "run_command.hpp"
 #include "sim_command.hpp"
+#include "version.hpp"
 
 namespace {
 // The daemon's signal mask, before anything else of the process runs: the shared libraries'
@@ -28,6 +29,7 @@ void block_daemon_signals_first(int argc, char** argv, char** /*envp*/) {
 
 int main(int argc, char** argv) {
   CLI::App app{"uavtrack: track a UAV with a Livox Horizon and broadcast its state over LCM"};
+  app.set_version_flag("--version", uavtrack::version_line());
   app.require_subcommand(1);
 
   uavtrack::run::add_run_command(app);

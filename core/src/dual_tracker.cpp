@@ -530,6 +530,7 @@ class DualTracker::Impl {
 
   bool start(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     if (!p.allFinite() || !v.allFinite()) return false;
+    release_scene_learning();
     const Kinematics k = start_kinematics(p, v, c_.initial);
     reset();
     current_ = ctrv_ && c_.bootstrap_scans == 0 ? ctrv_.get() : cv_.get();
@@ -566,6 +567,7 @@ class DualTracker::Impl {
     have_scan_ = true;
     last_scan_t_ = scan.t_ns;
     if (current_->active()) {
+      release_scene_learning();
       // The static scene learns everything but the tracked UAV; the window indexes only what a
       // search can reach, leaving out what the scene knows as static.
       const Eigen::Vector3d p = current_->estimate().position;
@@ -580,7 +582,12 @@ class DualTracker::Impl {
       }
       window_.push(scan, &region);
     } else {
-      scene_.learn(scan.points);
+      if (holding_) {
+        held_points_.insert(held_points_.end(), scan.points.begin(), scan.points.end());
+        held_ends_.push_back(held_points_.size());
+      } else {
+        scene_.learn(scan.points);
+      }
       window_.push(scan);
     }
     ++counters_.scans;
@@ -594,6 +601,19 @@ class DualTracker::Impl {
     current_->track(window_, scene_, scan.t_ns, out, counters_);
     status_ = out.status;
     return out;
+  }
+
+  void hold_scene_learning() { holding_ = true; }
+
+  void release_scene_learning() {
+    holding_ = false;
+    std::size_t begin = 0;
+    for (const std::size_t end : held_ends_) {
+      scene_.learn(std::span<const Point>(held_points_.data() + begin, end - begin));
+      begin = end;
+    }
+    held_points_.clear();  // the capacity stays: no allocation once warm
+    held_ends_.clear();
   }
 
   const DualTrackerConfig& config() const { return c_; }
@@ -618,6 +638,9 @@ class DualTracker::Impl {
   bool have_scan_ = false;
   TimeNs last_scan_t_ = 0;
   TrackerCounters counters_;
+  bool holding_ = false;
+  std::vector<Point> held_points_;      // scans not learnt yet, in order ...
+  std::vector<std::size_t> held_ends_;  // ... each ending here
 };
 
 DualTracker::DualTracker(const DualTrackerConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -641,6 +664,8 @@ TrackState DualTracker::step(const ScanView& scan) noexcept {
 }
 const DualTrackerConfig& DualTracker::config() const { return impl_->config(); }
 const StaticScene& DualTracker::scene() const { return impl_->scene(); }
+void DualTracker::hold_scene_learning() { impl_->hold_scene_learning(); }
+void DualTracker::release_scene_learning() { impl_->release_scene_learning(); }
 TrackerCounters DualTracker::counters() const { return impl_->counters(); }
 
 }  // namespace uavtrack::core

@@ -455,6 +455,7 @@ std::vector<Field> make_schema() {
   // detect
   f.push_back(integer("detect.integrate_scans", UT_FIELD(detect.integrate_scans), 1, 1000));
   f.push_back(integer("detect.every_scans", UT_FIELD(detect.every_scans), 1, 1000));
+  f.push_back(integer("detect.handoff_scans", UT_FIELD(detect.handoff_scans), 0, 999));
   f.push_back(integer("detect.image.width", UT_FIELD(detect.image.width), 8, 8192));
   f.push_back(integer("detect.image.height", UT_FIELD(detect.image.height), 8, 8192));
   f.push_back(number("detect.image.fov_h_deg", UT_FIELD(detect.image.fov_h_deg)));

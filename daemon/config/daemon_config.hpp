@@ -14,6 +14,7 @@
 #include "uavtrack/detect/builtin_detector.hpp"
 #include "uavtrack/detect/range_image.hpp"
 #include "uavtrack/detect/yolo_config.hpp"
+#include "uavtrack/driver/protocol_constants.hpp"
 
 namespace uavtrack::config {
 
@@ -22,11 +23,11 @@ struct DeviceSettings {
   std::string device_ip;       // "": any address
   std::string host_ip;         // "": the local address towards the device
   std::string broadcast_bind = "0.0.0.0";
-  std::uint16_t broadcast_port = 55000;
+  std::uint16_t broadcast_port = driver::protocol::kHostBroadcastPort;
   std::string host_bind = "0.0.0.0";  // command and data sockets
-  std::uint16_t cmd_port = 55501;
-  std::uint16_t data_port = 56001;  // point packets; IMU packets share it
-  bool imu = true;                  // ask the device for IMU packets
+  std::uint16_t cmd_port = driver::protocol::kHostCmdPort;
+  std::uint16_t data_port = driver::protocol::kHostDataPort;  // point packets; IMU packets share it
+  bool imu = true;                                            // ask the device for IMU packets
   int receive_buffer_bytes = 8 * 1024 * 1024;
   double heartbeat_timeout_s = 3.0;  // no heartbeat answer this long: device lost
   double data_timeout_s = 1.0;       // streaming and no data this long: device lost
@@ -57,6 +58,7 @@ const char* to_string(DetectorKind kind);
 struct DetectSettings {
   int integrate_scans = 30;
   int every_scans = 10;
+  int handoff_scans = 3;  // pipeline::DetectionStageConfig::handoff_scans
   detect::RangeImageConfig image;
   detect::BuiltinDetectorConfig builtin;
   DetectorKind detector = DetectorKind::builtin;

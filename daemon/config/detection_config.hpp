@@ -16,6 +16,7 @@ inline pipeline::DetectionStageConfig detection_config(const DaemonConfig& c) {
   d.reacquire = c.track.reacquire;
   d.integrate_scans = c.detect.integrate_scans;
   d.every_scans = c.detect.every_scans;
+  d.handoff_scans = c.detect.handoff_scans;
   d.image = c.detect.image;
   d.builtin = c.detect.builtin;
   if (c.detect.detector == DetectorKind::yolo) {

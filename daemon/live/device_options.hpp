@@ -14,9 +14,9 @@ struct DeviceArgs {
   std::string device_ip;  // only this device address
   std::string host_ip;    // announced in the handshake; empty: towards the device
   std::string bind = "0.0.0.0";
-  std::uint16_t broadcast_port = 55000;
-  std::uint16_t cmd_port = 55501;
-  std::uint16_t data_port = 56001;
+  std::uint16_t broadcast_port = driver::protocol::kHostBroadcastPort;
+  std::uint16_t cmd_port = driver::protocol::kHostCmdPort;
+  std::uint16_t data_port = driver::protocol::kHostDataPort;
   double lost_after_s = 1.0;  // no data this long while streaming: lost
 };
 

@@ -5,6 +5,7 @@ add_library(uavtrack_pipeline STATIC
   datagram_decoder.cpp
   packet_timeline.cpp
   detection_stage.cpp
+  detection_worker.cpp
   recorded_points.cpp
   status_timeline.cpp
   tracking_pipeline.cpp

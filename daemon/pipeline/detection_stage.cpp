@@ -8,6 +8,7 @@ core::ConfigErrors validate(const DetectionStageConfig& c) {
   core::ConfigErrors e;
   core::check_range(e, "detect.integrate_scans", c.integrate_scans, 1, 1000);
   core::check_range(e, "detect.every_scans", c.every_scans, 1, 1000);
+  core::check_range(e, "detect.handoff_scans", c.handoff_scans, 0, 999);
   for (core::ConfigError x : detect::validate(c.image)) {
     x.parameter = "detect.image." + x.parameter;
     e.push_back(std::move(x));
@@ -27,6 +28,11 @@ DetectionStage::DetectionStage(const DetectionStageConfig& config)
 }
 
 std::optional<detect::Detection> DetectionStage::on_scan(const core::ScanView& scan, bool run) {
+  if (!keep(scan, run)) return std::nullopt;
+  return detect(scan.t_ns);
+}
+
+bool DetectionStage::keep(const core::ScanView& scan, bool run) {
   std::vector<core::Point> buf;
   if (!spare_.empty()) {
     buf = std::move(spare_.back());
@@ -34,13 +40,24 @@ std::optional<detect::Detection> DetectionStage::on_scan(const core::ScanView& s
   }
   buf.assign(scan.points.begin(), scan.points.end());
   scans_.push_back(std::move(buf));
-  while (static_cast<int>(scans_.size()) > c_.integrate_scans) {
+  // A deque keeps its elements in place when it grows at the back: held, the scans a run reads
+  // stay where they are, and the oldest are dropped once the hold ends.
+  while (!hold_ && static_cast<int>(scans_.size()) > c_.integrate_scans) {
     spare_.push_back(std::move(scans_.front()));
     scans_.pop_front();
   }
   ++scans_seen_;
-  if (!run || scans_seen_ % static_cast<std::uint64_t>(c_.every_scans) != 0) return std::nullopt;
-  last_image_ = image(scan.t_ns);
+  if (!run || scans_seen_ % static_cast<std::uint64_t>(c_.every_scans) != 0) return false;
+  // What the run reads, fixed now: the deque's own structure changes as scans are kept.
+  run_scans_.clear();
+  for (const auto& s : scans_) run_scans_.emplace_back(s);
+  return true;
+}
+
+void DetectionStage::hold(bool on) { hold_ = on; }
+
+std::optional<detect::Detection> DetectionStage::detect(core::TimeNs t_ns) {
+  last_image_ = image_of(run_scans_, t_ns);
   ++counters_.runs;
   auto d = detector_->detect(*last_image_);
   if (d) ++counters_.detections;
@@ -48,11 +65,17 @@ std::optional<detect::Detection> DetectionStage::on_scan(const core::ScanView& s
 }
 
 detect::RangeImage DetectionStage::image(core::TimeNs t_ns) const {
+  std::vector<std::span<const core::Point>> scans(scans_.begin(), scans_.end());
+  return image_of(scans, t_ns);
+}
+
+detect::RangeImage DetectionStage::image_of(std::span<const std::span<const core::Point>> scans,
+                                            core::TimeNs t_ns) const {
   std::size_t n = 0;
-  for (const auto& s : scans_) n += s.size();
+  for (const auto& s : scans) n += s.size();
   all_.clear();
   all_.reserve(n);
-  for (const auto& s : scans_) all_.insert(all_.end(), s.begin(), s.end());
+  for (const auto& s : scans) all_.insert(all_.end(), s.begin(), s.end());
   return detect::build_range_image(all_, c_.image, t_ns, workspace_);
 }
 

@@ -1,12 +1,14 @@
 #pragma once
-// Automatic initialisation on the tracker thread: keeps the last integrate_scans scans and, while
-// no track runs, builds a range image from them every every_scans scans and asks the detector.
-// Fed with the assembled scans only, so replay gives the same detections as live.
+// Automatic initialisation: keeps the last integrate_scans scans and, while no track runs, builds a
+// range image from them every every_scans scans and asks the detector. Fed with the assembled
+// scans only, so replay gives the same detections as live. keep() runs on the tracker thread;
+// detect() may run on another (DetectionWorker) while the tracker thread keeps scans.
 
 #include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,11 @@ struct DetectionStageConfig {
   bool reacquire = true;     // ... and again after a track is lost
   int integrate_scans = 30;  // the paper: 30
   int every_scans = 10;      // a detection run every this many scans while no track runs
+  // A run's answer is taken this many scans after the scan it looked at, and the run works on a
+  // thread of its own meanwhile, so that the tracker thread publishes those scans' states on time
+  // (at most every_scans - 1 is used: the answer comes before the next run is due). 0: the run
+  // works on the tracker thread and its answer is taken at once.
+  int handoff_scans = 3;
   detect::RangeImageConfig image;
   detect::BuiltinDetectorConfig builtin;
   // Another detector (e.g. YOLOv5); empty: the built-in one.
@@ -44,6 +51,12 @@ class DetectionStage {
   // Every scan, in order. run: no track is running, a detection may be made now. Returns the
   // detection of this scan's run, if there was a run and it found the UAV.
   std::optional<detect::Detection> on_scan(const core::ScanView& scan, bool run);
+  // The same in two steps. keep: every scan, in order; true when a run is due on this scan.
+  bool keep(const core::ScanView& scan, bool run);
+  // The run on the scans kept (t_ns: the last one's time). Between it and its end, keep() may
+  // run on another thread while `hold` says so: it then recycles no buffer that detect() reads.
+  std::optional<detect::Detection> detect(core::TimeNs t_ns);
+  void hold(bool on);
   // Builds the range image of the scans kept (for the detect command and the benchmark).
   detect::RangeImage image(core::TimeNs t_ns) const;
   const detect::RangeImage* last_image() const { return last_image_ ? &*last_image_ : nullptr; }
@@ -54,11 +67,16 @@ class DetectionStage {
   const DetectionStageConfig& config() const { return c_; }
 
  private:
+  detect::RangeImage image_of(std::span<const std::span<const core::Point>> scans,
+                              core::TimeNs t_ns) const;
+
   DetectionStageConfig c_;
   std::unique_ptr<detect::Detector> detector_;
   std::deque<std::vector<core::Point>> scans_;
   std::vector<std::vector<core::Point>> spare_;  // recycled scan buffers
   std::uint64_t scans_seen_ = 0;
+  bool hold_ = false;
+  std::vector<std::span<const core::Point>> run_scans_;  // the scans of the run due
   std::optional<detect::RangeImage> last_image_;
   // Reused by image(): the concatenated scans and the range image's scratch buffers.
   mutable std::vector<core::Point> all_;

@@ -104,6 +104,8 @@ bool TrackingPipeline::command_reset() {
 void TrackingPipeline::run_commands() {
   Command cmd;
   while (commands_.pop(cmd)) {
+    // A command wins over the run in flight (and the tracker's scene is written from here on).
+    if (worker_ && worker_->in_flight()) collect_detection(nullptr, false);
     if (cmd.kind == Command::Kind::start) {
       if (tracker_.start(cmd.p, cmd.v)) {
         origin_ = cmd.origin;
@@ -124,12 +126,7 @@ void TrackingPipeline::emit(const core::ScanView& scan) {
   const core::TrackStatus st = s.state.status;
   const bool no_track =
       st == core::TrackStatus::waiting || (st == core::TrackStatus::lost && c_.detection.reacquire);
-  if (auto d = detection_->on_scan(scan, no_track && auto_init_.load(std::memory_order_relaxed))) {
-    if (tracker_.start(d->position, d->velocity)) {
-      origin_ = TrackOrigin::detect;
-      started_t_ns_ = scan.t_ns;
-    }
-  }
+  detect_on(scan, no_track && auto_init_.load(std::memory_order_relaxed));
   s.origin = origin_;
   s.started_t_ns = started_t_ns_;
   s.sequence = ++sequence_;
@@ -142,7 +139,47 @@ void TrackingPipeline::emit(const core::ScanView& scan) {
   shared_.tracker = tracker_.counters();
   shared_.track_origin = origin_;
   shared_.track_started_t_ns = started_t_ns_;
-  shared_.detection = detection_->counters();
+  shared_.detection = detection_counters_;
+}
+
+void TrackingPipeline::detect_on(const core::ScanView& scan, bool run) {
+  const int handoff = std::min(c_.detection.handoff_scans, c_.detection.every_scans - 1);
+  if (worker_ && worker_->in_flight() && ++scans_in_flight_ >= handoff)
+    collect_detection(&scan, run);
+  if (!detection_->keep(scan, run)) return;
+  if (handoff == 0) {
+    const auto d = detection_->detect(scan.t_ns);
+    detection_counters_ = detection_->counters();
+    if (d) start_detected(*d, scan.t_ns);
+    return;
+  }
+  // The worker reads the scene and the scans kept: neither changes until the answer is taken.
+  if (!worker_) worker_ = std::make_unique<DetectionWorker>(*detection_);
+  tracker_.hold_scene_learning();
+  detection_->hold(true);
+  scans_in_flight_ = 0;
+  launched_t_ns_ = scan.t_ns;
+  worker_->launch(scan.t_ns);
+}
+
+void TrackingPipeline::collect_detection(const core::ScanView* scan, bool start) {
+  const auto d = worker_->collect();
+  detection_->hold(false);
+  tracker_.release_scene_learning();
+  detection_counters_ = detection_->counters();
+  if (d && start && scan != nullptr) {
+    // The run looked at the scan of launched_t_ns_: move the start on to this one.
+    detect::Detection moved = *d;
+    moved.position += d->velocity * core::to_seconds(scan->t_ns - launched_t_ns_);
+    start_detected(moved, scan->t_ns);
+  }
+}
+
+void TrackingPipeline::start_detected(const detect::Detection& d, core::TimeNs t_ns) {
+  if (tracker_.start(d.position, d.velocity)) {
+    origin_ = TrackOrigin::detect;
+    started_t_ns_ = t_ns;
+  }
 }
 
 void TrackingPipeline::process(const PointBlock& b) {
@@ -181,6 +218,7 @@ void TrackingPipeline::tracker_loop() {
     if (finishing_.load() && ring_.read_available() == 0) {
       run_commands();
       assembler_.flush([this](const core::ScanView& s) { emit(s); });
+      if (worker_ && worker_->in_flight()) collect_detection(nullptr, false);
       SpinGuard g(snapshot_lock_);
       shared_.scans = assembler_.counters();
       return;

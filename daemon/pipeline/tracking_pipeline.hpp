@@ -14,6 +14,7 @@
 
 #include "datagram_decoder.hpp"
 #include "detection_stage.hpp"
+#include "detection_worker.hpp"
 #include "state_sink.hpp"
 #include "track_origin.hpp"
 #include "uavtrack/core/dual_tracker.hpp"
@@ -85,6 +86,10 @@ class TrackingPipeline {
   void process(const PointBlock& b);
   void run_commands();
   void emit(const core::ScanView& scan);
+  void detect_on(const core::ScanView& scan, bool run);
+  // Takes the answer of the run in flight; start: a detection may start the track.
+  void collect_detection(const core::ScanView* scan, bool start);
+  void start_detected(const detect::Detection& d, core::TimeNs t_ns);
 
   PipelineConfig c_;
   std::vector<StateSink*> sinks_;
@@ -102,7 +107,11 @@ class TrackingPipeline {
   std::int64_t last_pushed_period_ = 0;  // ingest thread: scan period of the last block's end
   std::size_t wake_backlog_;             // this many waiting blocks wake the tracker regardless
 
-  std::unique_ptr<DetectionStage> detection_;  // null when automatic initialisation is off
+  std::unique_ptr<DetectionStage> detection_;
+  std::unique_ptr<DetectionWorker> worker_;  // made at the first run handed off
+  int scans_in_flight_ = 0;                  // scans since the run in flight was launched
+  core::TimeNs launched_t_ns_ = 0;
+  DetectionCounters detection_counters_;  // the stage's, copied when no run is in flight
   std::atomic<bool> auto_init_{false};
   TrackOrigin origin_ = TrackOrigin::none;
   core::TimeNs started_t_ns_ = 0;

@@ -18,7 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::fclose(f);
 
   uavtrack::driver::CaptureFilter filter;
-  filter.data_port = 56001;
   uavtrack::driver::CaptureSource source(path, filter);
   uavtrack::pipeline::DatagramDecoder decoder;
   uavtrack::pipeline::PointBlock block;

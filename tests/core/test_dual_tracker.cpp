@@ -280,3 +280,34 @@ TEST_CASE("EKF and IMM started in a hover keep a fast straight pass that follows
   CHECK(r.max_error_m < 0.5);
   CHECK(r.rmse_m < 0.15);
 }
+
+TEST_CASE("scene learning held and released leaves the tracker as if never held") {
+  const auto config = scene(31);
+  synthetic::SyntheticStream a_stream(config, synthetic::circle({12.0, 0.0, 2.0}, 5.0, 5.0));
+  synthetic::SyntheticStream b_stream(config, synthetic::circle({12.0, 0.0, 2.0}, 5.0, 5.0));
+  DualTracker a(synthetic::tracker_config_for(config));
+  DualTracker b(synthetic::tracker_config_for(config));
+  for (int i = 0; i < 200; ++i) {
+    if (i == 60) {
+      b.hold_scene_learning();
+      CHECK(b.scene().voxels() == a.scene().voxels());
+    }
+    // A start releases the hold first (as a scan with a track would).
+    if (i == 64) {
+      CHECK(b.scene().voxels() < a.scene().voxels());  // the held scans are not learnt yet
+      REQUIRE(a.start(a_stream.truth_at(a_stream.scan_time_s() + 0.01)));
+      REQUIRE(b.start(b_stream.truth_at(b_stream.scan_time_s() + 0.01)));
+      CHECK(b.scene().voxels() == a.scene().voxels());
+    }
+    if (i == 150) b.hold_scene_learning();  // a scan with a track releases it at once
+    const auto pa = a_stream.next_scan();
+    const auto pb = b_stream.next_scan();
+    const core::TrackState sa = a.step({a_stream.scan_time_ns(), pa});
+    const core::TrackState sb = b.step({b_stream.scan_time_ns(), pb});
+    REQUIRE(sa.status == sb.status);
+    REQUIRE(sa.position == sb.position);
+    REQUIRE(sa.covariance == sb.covariance);
+  }
+  CHECK(a.scene().voxels() == b.scene().voxels());
+  CHECK(a.counters().tracks_started == 1);
+}

@@ -19,5 +19,6 @@ endforeach()
 # The shipped program against the benchmarks' own.
 uavtrack_add_test(shipped_binary test_shipped_binary.cpp)
 target_compile_definitions(shipped_binary PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>"
-                                                  UAVTRACK_BENCH_BINARY="$<TARGET_FILE:uavtrack-bench>")
+                                                  UAVTRACK_BENCH_BINARY="$<TARGET_FILE:uavtrack-bench>"
+                                                  UAVTRACK_VERSION="${PROJECT_VERSION}")
 add_dependencies(shipped_binary uavtrack uavtrack-bench)

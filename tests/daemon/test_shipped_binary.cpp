@@ -50,3 +50,9 @@ TEST_CASE("uavtrack-bench runs the tracker benchmark and counts allocations") {
   CHECK(r.text.find("\"allocs_per_scan\"") != std::string::npos);
   CHECK(r.text.find("\"dual_us_median\"") != std::string::npos);
 }
+
+TEST_CASE("uavtrack --version names the version and the commit it was built from") {
+  const Output v = run(std::string(UAVTRACK_BINARY) + " --version");
+  CHECK(v.exit_code == 0);
+  CHECK(v.text.rfind("uavtrack " UAVTRACK_VERSION " (commit ", 0) == 0);
+}

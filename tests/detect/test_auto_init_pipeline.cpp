@@ -48,8 +48,9 @@ synthetic::StreamConfig stream_config() {
 
 const Eigen::Vector3d kCentre(12.0, 2.0, 0.5);
 
-std::vector<Start> run_stream(double seconds) {
+std::vector<Start> run_stream(double seconds, int handoff_scans = 3) {
   pipeline::PipelineConfig pc;
+  pc.detection.handoff_scans = handoff_scans;
   pc.wait_when_full = true;
   pc.tracker.lost_after_s = 0.5;
   pc.detection.enabled = true;
@@ -103,6 +104,21 @@ TEST_CASE("the same packets give the same starts") {
     REQUIRE(b[i].first_estimate);
     CHECK(*a[i].first_estimate == *b[i].first_estimate);
   }
+}
+
+TEST_CASE("a run's answer is taken handoff_scans scans after the scan it looked at") {
+  const auto at_once = run_stream(1.5, 0);  // on the tracker thread
+  const auto handed = run_stream(1.5, 3);   // on the detection worker
+  REQUIRE(!at_once.empty());
+  REQUIRE(!handed.empty());
+  // The same run found the UAV: its start comes three 10 ms scans later ...
+  CHECK(handed[0].t_ns - at_once[0].t_ns == 30'000'000);
+  // ... moved on by the detected velocity, so the track still starts on the UAV.
+  const synthetic::SyntheticStream truth(stream_config(), synthetic::circle(kCentre, 1.0, 1.0));
+  REQUIRE(handed[0].first_estimate);
+  CHECK(
+      (*handed[0].first_estimate - truth.truth_at(truth.seconds(handed[0].estimate_t_ns))).norm() <
+      0.3);
 }
 
 TEST_CASE("without automatic initialisation no track starts and a command start says command") {

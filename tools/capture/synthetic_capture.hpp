@@ -10,6 +10,7 @@
 
 #include "synthetic_stream.hpp"
 #include "uavtrack/driver/packet_layout.hpp"
+#include "uavtrack/driver/protocol_constants.hpp"
 
 namespace uavtrack::capture {
 
@@ -21,7 +22,7 @@ struct SyntheticCaptureSpec {
   std::uint32_t device_ip = 0x7F000002;                               // 127.0.0.2
   std::uint32_t host_ip = 0x7F000001;                                 // 127.0.0.1
   std::uint16_t device_port = 60001;
-  std::uint16_t data_port = 56001;
+  std::uint16_t data_port = driver::protocol::kHostDataPort;
   std::int64_t capture_t0_ns = 1'767'225'600'000'000'000;  // host clock of the first record
   double truth_rate_hz = 200.0;
 };

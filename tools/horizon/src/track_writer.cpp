@@ -9,6 +9,7 @@
 
 #include "uavtrack/driver/data_packet.hpp"
 #include "uavtrack/driver/pcap_writer.hpp"
+#include "uavtrack/driver/protocol_constants.hpp"
 
 namespace uavtrack::horizon {
 
@@ -17,7 +18,7 @@ namespace {
 constexpr std::uint32_t kDeviceIp = 0x7F000002;  // 127.0.0.2
 constexpr std::uint32_t kHostIp = 0x7F000001;    // 127.0.0.1
 constexpr std::uint16_t kDevicePort = 60001;
-constexpr std::uint16_t kDataPort = 56001;
+constexpr std::uint16_t kDataPort = driver::protocol::kHostDataPort;
 constexpr std::int64_t kSendDelayNs = 20'000;  // a datagram leaves 20 us after its last record
 
 struct FileCloser {

@@ -154,6 +154,11 @@ class DualTracker {
   TrackerCounters counters() const;
   // The static scene the tracker learns (shared with the detector, which only reads it).
   const StaticScene& scene() const;
+  // While held, scans without a track are kept instead of learnt into the scene, so that a
+  // detector on another thread may read scene() meanwhile; releasing learns them in their order,
+  // leaving the scene as if never held. start() and a scan with a track release first.
+  void hold_scene_learning();
+  void release_scene_learning();
 
   class Impl;
 

@@ -25,8 +25,8 @@ struct DeviceSessionConfig {
   std::string broadcast_bind = "0.0.0.0";
   std::uint16_t broadcast_port = protocol::kHostBroadcastPort;
   std::string host_bind = "0.0.0.0";  // address of the command and data sockets
-  std::uint16_t cmd_port = protocol::kSdkCmdPortBase + 1;
-  std::uint16_t data_port = protocol::kSdkDataPortBase + 1;
+  std::uint16_t cmd_port = protocol::kHostCmdPort;
+  std::uint16_t data_port = protocol::kHostDataPort;
   int receive_buffer_bytes = 8 * 1024 * 1024;  // SO_RCVBUF of the data socket (a request)
   Millis tick{20};                             // timer period of SessionLogic::poll
 };

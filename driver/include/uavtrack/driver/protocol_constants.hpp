@@ -47,6 +47,10 @@ inline constexpr std::uint16_t kDeviceCmdPort = 65000;
 inline constexpr std::uint16_t kHostBroadcastPort = 55000;
 inline constexpr std::uint16_t kSdkCmdPortBase = 55500;   // + n for the n-th device
 inline constexpr std::uint16_t kSdkDataPortBase = 56000;  // + n; IMU shares it
+// The host's ports for the first device: the defaults of the configuration, the command line
+// and the capture filter.
+inline constexpr std::uint16_t kHostCmdPort = kSdkCmdPortBase + 1;
+inline constexpr std::uint16_t kHostDataPort = kSdkDataPortBase + 1;
 
 // Point timing by firing rate.
 inline constexpr std::int64_t kOneLinePointIntervalNs = 10'000;  // Mid-40/70: 100 k points/s

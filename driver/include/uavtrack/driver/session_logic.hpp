@@ -229,9 +229,9 @@ class SessionLogic {
   std::uint16_t next_seq();
 
   SessionConfig config_;
-  std::uint16_t host_data_port_ = protocol::kSdkDataPortBase + 1;
-  std::uint16_t host_cmd_port_ = protocol::kSdkCmdPortBase + 1;
-  std::uint16_t host_imu_port_ = protocol::kSdkDataPortBase + 1;
+  std::uint16_t host_data_port_ = protocol::kHostDataPort;
+  std::uint16_t host_cmd_port_ = protocol::kHostCmdPort;
+  std::uint16_t host_imu_port_ = protocol::kHostDataPort;
 
   SessionState state_ = SessionState::searching;
   std::optional<DeviceInfo> device_;

@@ -8,13 +8,14 @@
 #include <string>
 
 #include "uavtrack/driver/pcap_reader.hpp"
+#include "uavtrack/driver/protocol_constants.hpp"
 #include "uavtrack/driver/udp_frame.hpp"
 
 namespace uavtrack::driver {
 
 struct CaptureFilter {
-  std::uint16_t data_port = 56001;         // destination port of point data
-  std::optional<std::uint32_t> source_ip;  // host byte order
+  std::uint16_t data_port = protocol::kHostDataPort;  // destination port of point data
+  std::optional<std::uint32_t> source_ip;             // host byte order
 };
 
 struct CaptureCounters {
