@@ -12,6 +12,6 @@ add_library(uavtrack_detect_command STATIC
 target_include_directories(uavtrack_detect_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack_detect_command
   PUBLIC uavtrack_detect CLI11::CLI11
-  PRIVATE uavtrack_replay uavtrack_pipeline uavtrack_config uavtrack_pcap uavtrack_synthetic
+  PRIVATE uavtrack_replay uavtrack_pipeline uavtrack_config_cli uavtrack_pcap uavtrack_synthetic
           PNG::PNG)
 uavtrack_warnings(uavtrack_detect_command)

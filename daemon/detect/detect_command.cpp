@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "capture_scans.hpp"
+#include "command_config.hpp"
 #include "daemon_config.hpp"
 #include "detect_bench.hpp"
 #include "detect_images.hpp"
@@ -23,7 +24,7 @@ struct DetectArgs {
   int image_every = 10;
   std::string suite;
   std::string markdown;
-  std::string config_path;
+  config::CommandConfigArgs config;
   bool json = false;
 };
 
@@ -178,12 +179,12 @@ void add_detect_command(CLI::App& app) {
   c->add_option("--suite", a->suite,
                 "A simulator output folder (NAME.pcap, .gt.tum, .info.json): measure the figures");
   c->add_option("--markdown", a->markdown, "With --suite: write the figures as Markdown");
-  c->add_option("--config", a->config_path, "The daemon's YAML configuration (detect, tracker)");
+  config::add_command_config_options(*c, a->config, "detect and tracker");
   c->add_flag("--json", a->json, "JSON output");
   c->callback([a] {
     config::DaemonConfig cfg;
-    if (!a->config_path.empty()) {
-      const config::LoadResult loaded = config::load_config(a->config_path);
+    if (a->config.given()) {
+      const config::LoadResult loaded = config::load_command_config(a->config);
       if (!loaded.ok()) {
         std::fprintf(stderr, "uavtrack detect: %s\n", loaded.describe().c_str());
         throw CLI::RuntimeError(2);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "command_config.hpp"
 #include "daemon_config.hpp"
 #include "detection_config.hpp"
 #include "lcm_publishers.hpp"
@@ -17,8 +18,8 @@ struct ReplayArgs {
   std::string init;
   std::string init_velocity;
   std::string source_ip;
-  std::string model;  // "": the configuration's (ekf by default)
-  std::string config_path;
+  std::string model;  // "": the configuration's tracker.model (imm by default)
+  config::CommandConfigArgs config;
   std::string lcm_url;
   bool quiet = false;
 };
@@ -58,9 +59,9 @@ int run(ReplayArgs& a) {
   }
   std::string state_channel = "UAVTRACK_STATE";
   config::DaemonConfig file_config;
-  if (!a.config_path.empty()) {
+  if (a.config.given()) {
     // The daemon's configuration file: tracker, scan cut and start of the track.
-    const config::LoadResult loaded = config::load_config(a.config_path);
+    const config::LoadResult loaded = config::load_command_config(a.config);
     if (!loaded.ok()) {
       std::fprintf(stderr, "uavtrack replay: %s\n", loaded.describe().c_str());
       return 2;
@@ -74,8 +75,11 @@ int run(ReplayArgs& a) {
     state_channel = loaded.config.lcm.state_channel;
     file_config = loaded.config;
   }
-  if (a.model == "kf") q.pipeline.tracker.model = core::MotionModel::kf_cv;
-  if (a.model == "ekf") q.pipeline.tracker.model = core::MotionModel::ekf_ctrv;
+  // tracker.model's values; kf and ekf are the names this option had before.
+  if (a.model == "kf_cv" || a.model == "kf") q.pipeline.tracker.model = core::MotionModel::kf_cv;
+  if (a.model == "ekf_ctrv" || a.model == "ekf")
+    q.pipeline.tracker.model = core::MotionModel::ekf_ctrv;
+  if (a.model == "imm") q.pipeline.tracker.model = core::MotionModel::imm;
   std::unique_ptr<lcm::LCM> lcm;
   std::unique_ptr<lcm_io::LcmStatePublisher> publisher;
   if (!a.lcm_url.empty()) {
@@ -124,10 +128,11 @@ void add_replay_command(CLI::App& app) {
   c->add_flag("--loop", args->request.loop, "Replay again and again (each pass a fresh track)");
   c->add_option("--init", args->init, "Start of the track: X,Y,Z in metres, sensor frame");
   c->add_option("--init-velocity", args->init_velocity, "Initial velocity VX,VY,VZ in m/s");
-  c->add_option("--model", args->model, "Motion model (default: the configuration's, ekf)")
-      ->check(CLI::IsMember({"kf", "ekf"}));
-  c->add_option("--config", args->config_path,
-                "The daemon's YAML configuration: tracker, scan and track.start_position");
+  c->add_option("--model", args->model,
+                "Motion model, as tracker.model: kf_cv, ekf_ctrv or imm (default: the "
+                "configuration's, imm)")
+      ->check(CLI::IsMember({"kf_cv", "ekf_ctrv", "imm", "kf", "ekf"}));
+  config::add_command_config_options(*c, args->config, "tracker, scan and track.start_position");
   c->add_option("--lcm-url", args->lcm_url,
                 "Also publish each state over LCM, as the daemon does (e.g. udpm://... or "
                 "file:///path/states.lcmlog?mode=w)");

@@ -20,5 +20,5 @@ uavtrack_warnings(uavtrack_eval)
 add_library(uavtrack_eval_command STATIC eval_command.cpp calibrate_command.cpp
                                          eval_config_file.cpp)
 target_link_libraries(uavtrack_eval_command PUBLIC uavtrack_eval CLI11::CLI11
-  PRIVATE uavtrack_config)
+  PRIVATE uavtrack_config_cli)
 uavtrack_warnings(uavtrack_eval_command)

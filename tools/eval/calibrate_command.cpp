@@ -16,7 +16,7 @@ namespace {
 struct CalibrateArgs {
   std::string capture;
   std::string truth;
-  std::string config_path;
+  config::CommandConfigArgs config;
   std::string method = "imm";
   std::string topic;
   double max_time_offset_s = 0.25;
@@ -44,8 +44,7 @@ int run(const CalibrateArgs& a) {
   c.topic = a.topic;
   q.captures.push_back(std::move(c));
   q.methods = {a.method};
-  if (!a.config_path.empty() && !apply_config_file(a.config_path, "uavtrack calibrate", q))
-    return 2;
+  if (a.config.given() && !apply_config_file(a.config, "uavtrack calibrate", q)) return 2;
   // The raw estimates: what the offsets are fitted to replace.
   q.base.tracker.body_offset_m = 0.0;
   q.base.tracker.body_offset_vertical_m = 0.0;
@@ -95,8 +94,7 @@ void add_calibrate_command(CLI::App& app) {
   c->add_option("--truth", args->truth,
                 "Ground truth of the UAV's body centre, TUM in the sensor frame (default: "
                 "X.gt.tum beside X)");
-  c->add_option("--config", args->config_path,
-                "The daemon's YAML configuration: the tracker whose offsets are fitted");
+  config::add_command_config_options(*c, args->config, "the tracker whose offsets are fitted");
   c->add_option("--method", args->method, "The method of uavtrack eval that runs")
       ->capture_default_str();
   c->add_option("--topic", args->topic, "The bag's LiDAR topic (default: its only one)");

@@ -39,7 +39,7 @@ struct EvalArgs {
   std::string findings;
   std::string plots;
   std::string states;
-  std::string config_path;
+  config::CommandConfigArgs config;
   bool quiet = false;
 };
 
@@ -117,8 +117,8 @@ int run(const EvalArgs& a) {
   }
   q.methods = methods.names;
   config::DaemonConfig file_config;
-  if (!a.config_path.empty()) {
-    const auto loaded = apply_config_file(a.config_path, "uavtrack eval", q);
+  if (a.config.given()) {
+    const auto loaded = apply_config_file(a.config, "uavtrack eval", q);
     if (!loaded) return 2;
     file_config = *loaded;
   }
@@ -208,8 +208,8 @@ void add_eval_command(CLI::App& app) {
   c->add_option("--plots", args->plots, "Write PNG plots per track to this folder (gnuplot)");
   c->add_option("--states", args->states,
                 "Write every run's states to this folder as TRACK.METHOD.csv (as replay --csv)");
-  c->add_option("--config", args->config_path,
-                "The daemon's YAML configuration: tracker parameters every method starts from");
+  config::add_command_config_options(*c, args->config,
+                                     "the tracker parameters every method starts from");
   c->add_flag("--quiet", args->quiet, "No progress on stderr");
   c->callback([args] {
     const int code = run(*args);

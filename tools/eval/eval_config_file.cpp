@@ -4,9 +4,9 @@
 
 namespace uavtrack::eval {
 
-std::optional<config::DaemonConfig> apply_config_file(const std::string& path, const char* command,
-                                                      EvalRequest& q) {
-  const config::LoadResult loaded = config::load_config(path);
+std::optional<config::DaemonConfig> apply_config_file(const config::CommandConfigArgs& args,
+                                                      const char* command, EvalRequest& q) {
+  const config::LoadResult loaded = config::load_command_config(args);
   if (!loaded.ok()) {
     std::fprintf(stderr, "%s: %s\n", command, loaded.describe().c_str());
     return std::nullopt;

@@ -5,14 +5,14 @@
 #include <optional>
 #include <string>
 
-#include "daemon_config.hpp"
+#include "command_config.hpp"
 #include "eval_runner.hpp"
 
 namespace uavtrack::eval {
 
-// Loads `path` into q's base; the file's whole configuration, or nullopt after printing
-// "COMMAND: the problem" to stderr.
-std::optional<config::DaemonConfig> apply_config_file(const std::string& path, const char* command,
-                                                      EvalRequest& q);
+// Loads the configuration (-c/--config and --set) into q's base; its whole configuration, or
+// nullopt after printing "COMMAND: the problem" to stderr.
+std::optional<config::DaemonConfig> apply_config_file(const config::CommandConfigArgs& args,
+                                                      const char* command, EvalRequest& q);
 
 }  // namespace uavtrack::eval

@@ -1,0 +1,54 @@
+// Every command that reads the daemon's configuration takes it the same way: -c/--config FILE and
+// --set KEY=VALUE (repeatable, on top of the file or of the defaults), and refuses a bad key or
+// value with the key named, before it reads the recording.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct Output {
+  int exit_code = -1;
+  std::string text;
+};
+
+Output run(const std::string& args) {
+  Output o;
+  FILE* p = ::popen((std::string(UAVTRACK_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) o.text += buf.data();
+  const int status = ::pclose(p);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+const std::string kSample = std::string(UAVTRACK_SAMPLES) + "/circle.pcap";
+
+}  // namespace
+
+TEST_CASE("run, replay, detect, eval and calibrate list -c/--config and --set") {
+  const char* command = GENERATE("run", "replay", "detect", "eval", "calibrate");
+  const Output help = run(std::string(command) + " --help");
+  INFO(command << ":\n" << help.text);
+  CHECK(help.exit_code == 0);
+  CHECK(help.text.find("-c,--config") != std::string::npos);
+  CHECK(help.text.find("--set KEY=VALUE") != std::string::npos);
+}
+
+TEST_CASE("overrides without a file apply to the defaults, a bad key or value is refused and named") {
+  const std::string quiet = " --quiet --init 14,0,1.5";
+  const Output ok = run("replay " + kSample + quiet + " --set tracker.model=kf_cv");
+  INFO(ok.text);
+  CHECK(ok.exit_code == 0);
+  const Output bad_key = run("replay " + kSample + quiet + " --set tracker.no_such_key=1");
+  CHECK(bad_key.exit_code == 2);
+  CHECK(bad_key.text.find("tracker.no_such_key") != std::string::npos);
+  const Output bad_value = run("detect " + kSample + " --set detect.every_scans=0");
+  CHECK(bad_value.exit_code == 2);
+  CHECK(bad_value.text.find("detect.every_scans") != std::string::npos);
+}
