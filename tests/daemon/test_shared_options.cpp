@@ -2,29 +2,17 @@
 // --set KEY=VALUE (repeatable, on top of the file or of the defaults), and refuses a bad key or
 // value with the key named, before it reads the recording.
 
-#include <sys/wait.h>
-
-#include <array>
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <string>
+
+#include "program_output.hpp"
 
 namespace {
 
-struct Output {
-  int exit_code = -1;
-  std::string text;
-};
+using daemon_test::Output;
 
 Output run(const std::string& args) {
-  Output o;
-  FILE* p = ::popen((std::string(UAVTRACK_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) o.text += buf.data();
-  const int status = ::pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
+  return daemon_test::run_program(std::string(UAVTRACK_BINARY) + " " + args);
 }
 
 const std::string kSample = std::string(UAVTRACK_SAMPLES) + "/circle.pcap";
@@ -40,7 +28,8 @@ TEST_CASE("run, replay, detect, eval and calibrate list -c/--config and --set") 
   CHECK(help.text.find("--set KEY=VALUE") != std::string::npos);
 }
 
-TEST_CASE("overrides without a file apply to the defaults, a bad key or value is refused and named") {
+TEST_CASE(
+    "overrides without a file apply to the defaults, a bad key or value is refused and named") {
   const std::string quiet = " --quiet --init 14,0,1.5";
   const Output ok = run("replay " + kSample + quiet + " --set tracker.model=kf_cv");
   INFO(ok.text);

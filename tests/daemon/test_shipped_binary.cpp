@@ -2,31 +2,14 @@
 // operator new is the C++ library's, not the benchmarks' allocation counter; the benchmarks run
 // from `uavtrack-bench` beside it.
 
-#include <sys/wait.h>
-
-#include <array>
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <string>
 
+#include "program_output.hpp"
+
 namespace {
-
-struct Output {
-  int exit_code = -1;
-  std::string text;
-};
-
-Output run(const std::string& command) {
-  Output o;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) o.text += buf.data();
-  const int status = ::pclose(p);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
-
+using daemon_test::Output;
+Output run(const std::string& command) { return daemon_test::run_program(command); }
 }  // namespace
 
 TEST_CASE("uavtrack has no bench subcommand and does not replace operator new") {

@@ -96,7 +96,8 @@ void add_sim_command(CLI::App& app) {
           ->capture_default_str();
   c->add_option("--out", args->out, "Capture to write (pcap); with --suite, the directory")
       ->required();
-  c->add_option("--truth", args->truth, "Ground truth to write (default: OUT.gt.tum)")
+  // --truth is an input everywhere else (replay, eval, calibrate): the file written is --truth-out.
+  c->add_option("--truth-out", args->truth, "Ground truth to write (default: OUT.gt.tum)")
       ->excludes(suite_file);
   c->callback([args, suite, suite_file, seed] {
     if (*suite_file) suite->out_dir = args->out;
