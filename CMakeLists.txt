@@ -22,8 +22,11 @@ if(UAVTRACK_SANITIZE)
 endif()
 
 # Warnings on our own targets (not on generated or third-party code); errors with UAVTRACK_WERROR.
+# GCC 12 reports a false -Wrestrict inside std::string's operator+ when optimising (GCC bug
+# 105329), so the warning is left out on GCC before 13.
 function(uavtrack_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${UAVTRACK_WERROR}>:-Werror>)
+  target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${UAVTRACK_WERROR}>:-Werror>
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -848,8 +848,13 @@ LoadResult parse_config(const std::string& yaml_text, const std::string& source,
 
 LoadResult load_config(const std::string& path, const std::vector<std::string>& overrides) {
   const auto refused = [&path](const std::string& got) {
+    // Built field by field: GCC 12 reports a false -Wmaybe-uninitialized on the nested braces.
+    ConfigIssue issue;
+    issue.origin.source = path;
+    issue.expected = "a readable YAML file";
+    issue.got = got;
     LoadResult out;
-    out.errors.push_back({{path, 0, 0}, "", "a readable YAML file", got});
+    out.errors.push_back(std::move(issue));
     return out;
   };
   std::ifstream in(path, std::ios::binary);

@@ -29,6 +29,7 @@ void DetectionWorker::launch(core::TimeNs t_ns) {
     std::lock_guard lock(m_);
     job_ = true;
     done_ = false;
+    lifted_ = false;
     t_ns_ = t_ns;
   }
   in_flight_ = true;
@@ -40,6 +41,8 @@ std::optional<detect::Detection> DetectionWorker::collect() {
   if (!done_) {
     // The tracker thread waits for it now: on a loaded machine an idle-class thread may not run at
     // all. Raising it back needs root or RLIMIT_NICE (LimitNICE= of the unit); without, it stays.
+    // Under the lock, as the worker's own lowering: whichever comes second wins, and it is this.
+    lifted_ = true;
     set_policy(thread_.native_handle(), SCHED_OTHER);
     cv_.wait(lock, [this] { return done_; });
   }
@@ -55,10 +58,11 @@ void DetectionWorker::loop() {
     if (quit_) return;
     job_ = false;
     const core::TimeNs t = t_ns_;
-    lock.unlock();
     // Below every other thread (SCHED_IDLE): on a busy core the tracker and the ingest threads run
-    // first, so that their states go out on time; collect() lifts it when it has to wait.
-    set_policy(::pthread_self(), SCHED_IDLE);
+    // first, so that their states go out on time; collect() lifts it when it has to wait (maybe
+    // before this run began: then it stays lifted).
+    if (!lifted_) set_policy(::pthread_self(), SCHED_IDLE);
+    lock.unlock();
     std::optional<detect::Detection> d;
     try {
       d = stage_.detect(t);

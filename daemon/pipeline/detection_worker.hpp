@@ -35,6 +35,7 @@ class DetectionWorker {
   bool job_ = false;   // a run waits for the worker
   bool done_ = false;  // its answer waits for collect()
   bool quit_ = false;
+  bool lifted_ = false;     // collect() raised the run in flight to the normal class
   bool in_flight_ = false;  // tracker thread's view: launched and not collected
   core::TimeNs t_ns_ = 0;
   std::optional<detect::Detection> answer_;
