@@ -32,6 +32,44 @@ void put_f32(std::vector<std::uint8_t>& v, float f) {
 void put_u32(std::vector<std::uint8_t>& v, std::uint32_t x) {
   for (int i = 0; i < 4; ++i) v.push_back(static_cast<std::uint8_t>(x >> (8 * i)));
 }
+
+// sensor_msgs/PointCloud2 as a bag stores its definition (with one of PointField's constants).
+ParsedSchema point_cloud2_schema() {
+  return parse_message_definition(
+      "sensor_msgs/PointCloud2",
+      "Header header\nuint32 height\nuint32 width\nPointField[] fields\nbool is_bigendian\n"
+      "uint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n===\n"
+      "MSG: std_msgs/Header\nuint32 seq\ntime stamp\nstring frame_id\n===\n"
+      "MSG: sensor_msgs/PointField\nuint8 INT8=1\nstring name\nuint32 offset\nuint8 datatype\n"
+      "uint32 count\n");
+}
+
+struct CloudField {
+  const char* name;
+  std::uint32_t offset;
+  std::uint8_t datatype;
+};
+
+// A cloud's bytes up to its fields: header (seq 1, the stamp, frame_id ""), height 1, width.
+std::vector<std::uint8_t> cloud_header(std::uint32_t stamp_s, std::uint32_t stamp_ns,
+                                       std::uint32_t width, std::vector<CloudField> fields) {
+  std::vector<std::uint8_t> m;
+  put_u32(m, 1);
+  put_u32(m, stamp_s);
+  put_u32(m, stamp_ns);
+  put_u32(m, 0);  // frame_id ""
+  put_u32(m, 1);  // height
+  put_u32(m, width);
+  put_u32(m, static_cast<std::uint32_t>(fields.size()));
+  for (const CloudField& f : fields) {
+    put_u32(m, static_cast<std::uint32_t>(std::strlen(f.name)));
+    m.insert(m.end(), f.name, f.name + std::strlen(f.name));
+    put_u32(m, f.offset);
+    m.push_back(f.datatype);
+    put_u32(m, 1);
+  }
+  return m;
+}
 }  // namespace
 
 TEST_CASE("a custom message's points come back with timebase + offset_time") {
@@ -106,36 +144,13 @@ TEST_CASE("an older CustomPoint without offset_time and tag is read by its own d
 }
 
 TEST_CASE("a PointCloud2 is read by the fields it declares") {
-  const std::string def =
-      "Header header\nuint32 height\nuint32 width\nPointField[] fields\nbool is_bigendian\n"
-      "uint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n===\n"
-      "MSG: std_msgs/Header\nuint32 seq\ntime stamp\nstring frame_id\n===\n"
-      "MSG: sensor_msgs/PointField\nuint8 INT8=1\nstring name\nuint32 offset\nuint8 datatype\n"
-      "uint32 count\n";
-  const ParsedSchema p = parse_message_definition("sensor_msgs/PointCloud2", def);
+  const ParsedSchema p = point_cloud2_schema();
   REQUIRE(p.error.empty());
   REQUIRE(point_message_kind(p.schema) == PointMessageKind::point_cloud2);
   // Two points laid out z, y, x (float32 at 8, 4, 0 reversed) and a uint32 't' in ns from the
   // stamp.
-  std::vector<std::uint8_t> m;
-  put_u32(m, 1);
-  put_u32(m, 100);
-  put_u32(m, 500);  // stamp 100.0000005 s
-  put_u32(m, 0);    // frame_id ""
-  put_u32(m, 1);    // height
-  put_u32(m, 2);    // width
-  put_u32(m, 4);    // four fields
-  const auto field = [&](const char* name, std::uint32_t offset, std::uint8_t type) {
-    put_u32(m, static_cast<std::uint32_t>(std::strlen(name)));
-    m.insert(m.end(), name, name + std::strlen(name));
-    put_u32(m, offset);
-    m.push_back(type);
-    put_u32(m, 1);
-  };
-  field("z", 0, 7);
-  field("y", 4, 7);
-  field("x", 8, 7);
-  field("t", 12, 6);
+  std::vector<std::uint8_t> m =
+      cloud_header(100, 500, 2, {{"z", 0, 7}, {"y", 4, 7}, {"x", 8, 7}, {"t", 12, 6}});
   m.push_back(0);  // little-endian
   put_u32(m, 16);  // point_step
   put_u32(m, 32);  // row_step
@@ -167,34 +182,12 @@ TEST_CASE("a PointCloud2 is read by the fields it declares") {
 }
 
 TEST_CASE("a PointCloud2 point whose time leaves int64 is dropped, not overflowed") {
-  const std::string def =
-      "Header header\nuint32 height\nuint32 width\nPointField[] fields\nbool is_bigendian\n"
-      "uint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n===\n"
-      "MSG: std_msgs/Header\nuint32 seq\ntime stamp\nstring frame_id\n===\n"
-      "MSG: sensor_msgs/PointField\nstring name\nuint32 offset\nuint8 datatype\nuint32 count\n";
-  const ParsedSchema p = parse_message_definition("sensor_msgs/PointCloud2", def);
+  const ParsedSchema p = point_cloud2_schema();
   REQUIRE(p.error.empty());
   // Three points: x, y, z float32 and a float64 'timestamp' in absolute ns (decided on the first
   // point); the second point's time is 5e180 ns, the third's NaN.
-  std::vector<std::uint8_t> m;
-  put_u32(m, 1);
-  put_u32(m, 100);
-  put_u32(m, 0);  // stamp 100 s
-  put_u32(m, 0);  // frame_id ""
-  put_u32(m, 1);  // height
-  put_u32(m, 3);  // width
-  put_u32(m, 4);  // four fields
-  const auto field = [&](const char* name, std::uint32_t offset, std::uint8_t type) {
-    put_u32(m, static_cast<std::uint32_t>(std::strlen(name)));
-    m.insert(m.end(), name, name + std::strlen(name));
-    put_u32(m, offset);
-    m.push_back(type);
-    put_u32(m, 1);
-  };
-  field("x", 0, 7);
-  field("y", 4, 7);
-  field("z", 8, 7);
-  field("timestamp", 12, 8);
+  std::vector<std::uint8_t> m =
+      cloud_header(100, 0, 3, {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"timestamp", 12, 8}});
   m.push_back(0);  // little-endian
   put_u32(m, 20);  // point_step
   put_u32(m, 60);  // row_step
