@@ -35,7 +35,7 @@ struct EmulateArgs {
   double host_timeout_s = 3.0;
   std::uint64_t seed = 1;
   bool allow_non_loopback = false;
-  std::string capture;  // stream this capture's point packets instead of the demo scene
+  std::string capture;  // stream this capture's point packets instead of the built-in flight
   bool loop = false;
   std::string suite;  // stream a simulated track of this suite file instead
   std::string track;  // with suite: the track's name ("": the first)

@@ -1,4 +1,5 @@
-// uavtrack emulate: a Horizon emulator streaming a built-in moving target until SIGINT/SIGTERM.
+// uavtrack emulate: a Horizon emulator streaming a simulated flight (built in, or a suite's track)
+// or a capture until SIGINT/SIGTERM.
 
 #include <algorithm>
 #include <boost/asio/io_context.hpp>
@@ -14,9 +15,9 @@
 
 #include "driver_commands.hpp"
 #include "uavtrack/driver/emulator/capture_packet_feed.hpp"
-#include "uavtrack/driver/emulator/demo_scene.hpp"
 #include "uavtrack/driver/emulator/emulator.hpp"
 #include "uavtrack/driver/protocol_constants.hpp"
+#include "uavtrack/horizon/demo_suite.hpp"
 #include "uavtrack/horizon/horizon_point_feed.hpp"
 
 namespace uavtrack::daemon {
@@ -27,31 +28,32 @@ driver::Millis millis(double seconds) {
   return driver::Millis(static_cast<long long>(seconds * 1000.0));
 }
 
-// The packets of a simulated track (see tools/horizon), or nullptr after saying why not.
-std::shared_ptr<driver::emulator::PacketFeed> suite_feed(const EmulateArgs& args) {
-  const horizon::SuiteLoad load = horizon::load_suite_file(args.suite);
+// The packets of a track of a simulation suite (see tools/horizon), or nullptr after saying why
+// not. track_name "": the suite's first track.
+std::shared_ptr<driver::emulator::PacketFeed> suite_feed(const horizon::SuiteLoad& load,
+                                                         const std::string& source,
+                                                         const std::string& track_name, bool loop) {
   if (!load.suite) {
     for (const auto& e : load.errors) std::fprintf(stderr, "uavtrack emulate: %s\n", e.c_str());
     return nullptr;
   }
   const auto& tracks = load.suite->tracks;
   const auto track = std::find_if(tracks.begin(), tracks.end(), [&](const auto& t) {
-    return args.track.empty() || t.name == args.track;
+    return track_name.empty() || t.name == track_name;
   });
   if (track == tracks.end()) {
-    std::fprintf(stderr, "uavtrack emulate: %s has no track named %s\n", args.suite.c_str(),
-                 args.track.c_str());
+    std::fprintf(stderr, "uavtrack emulate: %s has no track named %s\n", source.c_str(),
+                 track_name.c_str());
     return nullptr;
   }
   std::string error;
-  auto points =
-      horizon::HorizonPointFeed::make(*load.suite, *track, load.suite->seed, args.loop, error);
+  auto points = horizon::HorizonPointFeed::make(*load.suite, *track, load.suite->seed, loop, error);
   if (!points) {
     std::fprintf(stderr, "uavtrack emulate: %s: %s\n", track->name.c_str(), error.c_str());
     return nullptr;
   }
-  std::fprintf(stderr, "streaming simulated track %s (%.1f s%s)\n", track->name.c_str(),
-               track->duration_s, args.loop ? ", looping" : "");
+  std::fprintf(stderr, "streaming simulated track %s of %s (%.1f s%s)\n", track->name.c_str(),
+               source.c_str(), track->duration_s, loop ? ", looping" : "");
   return std::make_shared<driver::emulator::PointPacketFeed>(std::move(points));
 }
 
@@ -74,8 +76,9 @@ std::string counts_text(const driver::emulator::EmulatorSnapshot& s) {
 }  // namespace
 
 CLI::App* add_emulate_command(CLI::App& app, EmulateArgs& args) {
-  CLI::App* cmd = app.add_subcommand(
-      "emulate", "A Livox Horizon emulator streaming a moving target (loopback by default)");
+  CLI::App* cmd = app.add_subcommand("emulate",
+                                     "A Livox Horizon emulator streaming a simulated quadrotor "
+                                     "over open ground (loopback by default)");
   cmd->add_option("--broadcast-address", args.broadcast_address, "Where broadcasts go")
       ->capture_default_str();
   cmd->add_option("--broadcast-port", args.broadcast_port, "Host broadcast port")
@@ -164,10 +167,14 @@ int run_emulate(const EmulateArgs& args) {
 
   std::shared_ptr<PacketFeed> feed;
   if (!args.suite.empty()) {
-    feed = suite_feed(args);
+    feed = suite_feed(horizon::load_suite_file(args.suite), args.suite, args.track, args.loop);
     if (!feed) return 2;
   } else if (args.capture.empty()) {
-    feed = std::make_shared<PointPacketFeed>(std::make_shared<DemoScene>());
+    // A newcomer's first run: a quadrotor the default configuration finds and tracks, for ever.
+    feed =
+        suite_feed(horizon::load_suite_text(horizon::demo_suite_yaml(), horizon::kDemoSuiteSource),
+                   horizon::kDemoSuiteSource, "", true);
+    if (!feed) return 2;
   } else {
     auto from_capture =
         std::make_shared<CapturePacketFeed>(args.capture, driver::CaptureFilter{}, args.loop);

@@ -14,6 +14,7 @@
 #include "run_command.hpp"
 #include "sim_command.hpp"
 #include "version.hpp"
+#include "watch_command.hpp"
 
 namespace {
 // The daemon's signal mask, before anything else of the process runs: the shared libraries'
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   uavtrack::live::add_record_command(app);
   uavtrack::detect_cli::add_detect_command(app);
   uavtrack::info::add_info_command(app);
+  uavtrack::watch::add_watch_command(app);
 
   uavtrack::daemon::DiscoverArgs discover_args;
   CLI::App* discover = uavtrack::daemon::add_discover_command(app, discover_args);

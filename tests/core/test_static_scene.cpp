@@ -163,6 +163,31 @@ TEST_CASE("voxels long forgotten make room: the table does not grow with a movin
   CHECK(scene.voxels_refused() == 0);
 }
 
+TEST_CASE(
+    "a voxel revisited within its bin keeps its lowest point, and counts again after forget") {
+  StaticSceneConfig c;
+  c.ready_s = 0.0;
+  StaticScene scene(c);
+  // Voxel (20, 0, 0) of 0.25 m: its floor at x 5.0-5.25, heights 0.20 then, with another voxel
+  // in between, 0.22 (no lower) and 0.05 (lower), all in the first bin; three bins in all.
+  for (int bin = 0; bin < 3; ++bin) {
+    const TimeNs t = bin * 100'000'000;
+    scene.learn(std::vector<Point>{at(5.1, 0.1, 0.20, t), at(7.1, 0.1, 0.1, t),
+                                   at(5.1, 0.1, 0.22, t + 1), at(8.1, 0.1, 0.1, t + 1),
+                                   at(5.1, 0.1, bin == 0 ? 0.05 : 0.2, t + 2)});
+  }
+  CHECK(scene.bins_seen_at({5.1F, 0.1F, 0.1F}) == 3);
+  double ground = 0.0;
+  REQUIRE(scene.ground_below(5.1, 0.1, ground));
+  CHECK(ground == Approx(0.05).margin(0.002));  // the voxel's lowest point, to 1/255 of it
+
+  // Forgotten, then seen again in the bin it was last counted in: it counts from nothing.
+  scene.forget({5.1, 0.1, 0.1}, 0.1);
+  CHECK(scene.bins_seen_at({5.1F, 0.1F, 0.1F}) == 0);
+  scene.learn(std::vector<Point>{at(5.1, 0.1, 0.2, 200'000'003)});
+  CHECK(scene.bins_seen_at({5.1F, 0.1F, 0.1F}) == 1);
+}
+
 TEST_CASE("scene configuration out of range names its key") {
   StaticSceneConfig c;
   c.voxel_m = 0.0;

@@ -16,6 +16,18 @@ foreach(name daemon_timestamps daemon_spoofing daemon_counters daemon_signals re
   add_dependencies(${name} uavtrack)
 endforeach()
 
+# The bundled captures' replayed states, pinned by hash.
+uavtrack_add_test(replay_pinned_states test_replay_pinned_states.cpp)
+target_compile_definitions(replay_pinned_states PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>"
+                                                        UAVTRACK_SAMPLES="${PROJECT_SOURCE_DIR}/pcap_samples")
+add_dependencies(replay_pinned_states uavtrack)
+
+# README.md's quick start: emulate, run and watch with their defaults.
+uavtrack_add_test(daemon_first_run test_daemon_first_run.cpp SERIAL)
+target_compile_definitions(daemon_first_run PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>"
+                                                    UAVTRACK_CONFIG="${PROJECT_SOURCE_DIR}/config/uavtrack.yaml")
+add_dependencies(daemon_first_run uavtrack)
+
 # The shipped program against the benchmarks' own.
 uavtrack_add_test(shipped_binary test_shipped_binary.cpp)
 target_compile_definitions(shipped_binary PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>"

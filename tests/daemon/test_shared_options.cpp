@@ -19,8 +19,8 @@ const std::string kSample = std::string(UAVTRACK_SAMPLES) + "/circle.pcap";
 
 }  // namespace
 
-TEST_CASE("run, replay, detect, eval and calibrate list -c/--config and --set") {
-  const char* command = GENERATE("run", "replay", "detect", "eval", "calibrate");
+TEST_CASE("run, replay, detect, eval, calibrate and watch list -c/--config and --set") {
+  const char* command = GENERATE("run", "replay", "detect", "eval", "calibrate", "watch");
   const Output help = run(std::string(command) + " --help");
   INFO(command << ":\n" << help.text);
   CHECK(help.exit_code == 0);
@@ -40,4 +40,7 @@ TEST_CASE(
   const Output bad_value = run("detect " + kSample + " --set detect.every_scans=0");
   CHECK(bad_value.exit_code == 2);
   CHECK(bad_value.text.find("detect.every_scans") != std::string::npos);
+  const Output bad_url = run("watch --seconds 1 --set lcm.url=udpm://1.2.3.4:7667");
+  CHECK(bad_url.exit_code == 2);
+  CHECK(bad_url.text.find("lcm.url") != std::string::npos);
 }

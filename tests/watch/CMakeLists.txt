@@ -1,0 +1,1 @@
+uavtrack_add_test(watch_view test_watch_view.cpp LIBS uavtrack_watch_command)
