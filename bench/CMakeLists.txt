@@ -10,14 +10,20 @@ uavtrack_warnings(uavtrack_alloc_counter)
 
 add_library(uavtrack_replay_bench STATIC replay_bench.cpp bag_replay_bench.cpp custom_msg_bag.cpp)
 target_include_directories(uavtrack_replay_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavtrack_replay_bench PUBLIC uavtrack_replay uavtrack_synthetic_capture
+target_link_libraries(uavtrack_replay_bench PUBLIC uavtrack_pipeline uavtrack_synthetic_capture
                                                    uavtrack_recording)
 uavtrack_warnings(uavtrack_replay_bench)
+
+# The detector's cost on synthetic scans and on a capture's.
+add_library(uavtrack_detect_bench STATIC detect_bench.cpp)
+target_include_directories(uavtrack_detect_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uavtrack_detect_bench PUBLIC uavtrack_pipeline uavtrack_synthetic)
+uavtrack_warnings(uavtrack_detect_bench)
 
 add_library(uavtrack_bench_command STATIC bench_command.cpp)
 target_link_libraries(uavtrack_bench_command
   PUBLIC CLI11::CLI11 PRIVATE uavtrack_bench uavtrack_replay_bench uavtrack_driver_bench
-                              uavtrack_detect_command)
+                              uavtrack_detect_bench)
 target_include_directories(uavtrack_bench_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 uavtrack_warnings(uavtrack_bench_command)
 

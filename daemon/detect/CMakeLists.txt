@@ -1,8 +1,6 @@
-# `uavtrack detect` and `uavtrack-bench detect`: the detector on captures, PNG range images, the
-# detection figures on the simulator's suite.
+# `uavtrack detect`: the detector on captures, PNG range images, the detection figures on the
+# simulator's suite.
 add_library(uavtrack_detect_command STATIC
-  capture_scans.cpp
-  detect_bench.cpp
   detect_command.cpp
   detect_images.cpp
   detect_suite.cpp
@@ -12,6 +10,5 @@ add_library(uavtrack_detect_command STATIC
 target_include_directories(uavtrack_detect_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack_detect_command
   PUBLIC uavtrack_detect CLI11::CLI11
-  PRIVATE uavtrack_replay uavtrack_pipeline uavtrack_config_cli uavtrack_pcap uavtrack_synthetic
-          PNG::PNG)
+  PRIVATE uavtrack_pipeline uavtrack_config_cli uavtrack_pcap PNG::PNG)
 uavtrack_warnings(uavtrack_detect_command)

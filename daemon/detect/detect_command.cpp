@@ -9,10 +9,10 @@
 #include "capture_scans.hpp"
 #include "command_config.hpp"
 #include "daemon_config.hpp"
-#include "detect_bench.hpp"
 #include "detect_images.hpp"
 #include "detect_suite.hpp"
 #include "detection_config.hpp"
+#include "detection_timing.hpp"
 
 namespace uavtrack::detect_cli {
 
@@ -47,7 +47,7 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
   std::uint64_t runs_seen = 0, detections = 0, images = 0;
   core::TimeNs t_first = -1;
   std::string write_error;
-  const std::string err = for_each_scan(
+  const std::string err = pipeline::for_each_scan(
       a.capture, cfg.scan,
       [&](const core::ScanView& scan) {
         if (t_first < 0) t_first = scan.t_ns;
@@ -150,7 +150,9 @@ int run_suite(const DetectArgs& a, const config::DaemonConfig& cfg) {
     std::fputs(text.substr(text.rfind("UAV tracks")).c_str(), stdout);
   }
   if (!a.markdown.empty()) {
-    const DetectBenchResult b = bench_detect(a.suite + "/" + names.front() + ".pcap", 200);
+    std::string error;
+    const pipeline::DetectionTiming b =
+        pipeline::time_detection_on_recording(a.suite + "/" + names.front() + ".pcap", 200, error);
     std::ofstream out(a.markdown);
     out << figures_markdown(figures, b.mean_ms, b.max_ms,
                             "uavtrack detect --suite DIR --markdown " + a.markdown);

@@ -5,8 +5,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 add_executable(uavtrack_fuzz_command fuzz_command.cpp
-               ${PROJECT_SOURCE_DIR}/daemon/lcm/command_decoder.cpp)
-target_include_directories(uavtrack_fuzz_command PRIVATE ${PROJECT_SOURCE_DIR}/daemon/lcm)
+               ${PROJECT_SOURCE_DIR}/pipeline/lcm/command_decoder.cpp)
+target_include_directories(uavtrack_fuzz_command PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/lcm)
 target_link_libraries(uavtrack_fuzz_command PRIVATE uavtrack_lcmtypes)
 target_compile_options(uavtrack_fuzz_command PRIVATE ${_fuzz_flags})
 target_link_options(uavtrack_fuzz_command PRIVATE ${_fuzz_flags})

@@ -1,2 +1,2 @@
 uavtrack_add_test(live_live_vs_replay test_live_vs_replay.cpp
-                  LIBS uavtrack_live uavtrack_replay uavtrack_emulator uavtrack_synthetic_capture)
+                  LIBS uavtrack_live uavtrack_pipeline uavtrack_emulator uavtrack_synthetic_capture)

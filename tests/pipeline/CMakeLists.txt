@@ -4,12 +4,12 @@ uavtrack_add_test(pipeline_tum_reader test_tum_reader.cpp LIBS uavtrack_pipeline
 uavtrack_add_test(pipeline_detection_worker test_detection_worker.cpp LIBS uavtrack_pipeline)
 uavtrack_add_test(pipeline_tracking_pipeline test_tracking_pipeline.cpp
                   LIBS uavtrack_pipeline uavtrack_synthetic_capture)
-uavtrack_add_test(pipeline_replay test_replay.cpp LIBS uavtrack_replay uavtrack_synthetic_capture)
+uavtrack_add_test(pipeline_replay test_replay.cpp LIBS uavtrack_pipeline uavtrack_synthetic_capture)
 uavtrack_add_test(pipeline_tcpdump_capture test_tcpdump_capture.cpp
-                  LIBS uavtrack_replay uavtrack_synthetic_capture)
+                  LIBS uavtrack_pipeline uavtrack_synthetic_capture)
 # pcap, .lvx and python3-rosbag's bags of one track (Debian's interpreter sees python3-rosbag).
 uavtrack_add_test(pipeline_replay_recordings test_replay_recordings.cpp
-                  LIBS uavtrack_replay uavtrack_synthetic_capture uavtrack_pcap)
+                  LIBS uavtrack_pipeline uavtrack_synthetic_capture uavtrack_pcap)
 target_compile_definitions(pipeline_replay_recordings PRIVATE
   UAVTRACK_DEBIAN_PYTHON="${UAVTRACK_DEBIAN_PYTHON}"
   UAVTRACK_PCAP_TO_BAG_SCRIPT="${CMAKE_SOURCE_DIR}/tests/recording/pcap_to_custom_bag.py")

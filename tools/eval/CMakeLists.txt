@@ -13,7 +13,7 @@ add_library(uavtrack_eval STATIC
   eval_truth.cpp
 )
 target_include_directories(uavtrack_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavtrack_eval PUBLIC uavtrack_replay uavtrack_pipeline uavtrack_pcap
+target_link_libraries(uavtrack_eval PUBLIC uavtrack_pipeline uavtrack_pcap
                                             uavtrack_recording PRIVATE yaml-cpp)
 uavtrack_warnings(uavtrack_eval)
 

@@ -1,15 +1,14 @@
 #include "detect_bench.hpp"
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <random>
 
-#include "capture_scans.hpp"
-#include "detection_stage.hpp"
+#include "detection_timing.hpp"
 #include "synthetic_stream.hpp"
+#include "uavtrack/detect/builtin_detector.hpp"
 #include "uavtrack/detect/sparse_track.hpp"
 
 namespace uavtrack::detect_cli {
@@ -40,54 +39,30 @@ void bench_sparse_worst(const detect::BuiltinDetectorConfig& c, DetectBenchResul
 
 DetectBenchResult bench_detect(const std::string& capture, int runs) {
   DetectBenchResult r;
-  std::vector<std::vector<core::Point>> scans;
-  std::vector<core::TimeNs> times;
+  pipeline::DetectionTiming t;
   if (capture.empty()) {
     synthetic::StreamConfig sc;
     sc.slotted = true;  // 2,400 points per scan, no-returns as (0,0,0), like the Horizon
     sc.invalid_fraction = 0.2;
     synthetic::SyntheticStream s(sc, synthetic::circle(Eigen::Vector3d(12, 0, 0.5), 3.0, 3.0));
+    std::vector<std::vector<core::Point>> scans;
+    std::vector<core::TimeNs> times;
     for (int i = 0; i < 600; ++i) {
       const auto pts = s.next_scan();
       scans.emplace_back(pts.begin(), pts.end());
       times.push_back(s.scan_time_ns());
     }
+    t = pipeline::time_detection_runs(scans, times, runs);
   } else {
-    r.error = for_each_scan(capture, core::ScanAssemblerConfig{}, [&](const core::ScanView& v) {
-      if (scans.size() < 3000) {
-        scans.emplace_back(v.points.begin(), v.points.end());
-        times.push_back(v.t_ns);
-      }
-    });
+    t = pipeline::time_detection_on_recording(capture, runs, r.error);
     if (!r.error.empty()) return r;
   }
-  pipeline::DetectionStageConfig dc;
-  dc.every_scans = 1;  // time every image; detection runs normally come every 10 scans
-  pipeline::DetectionStage stage(dc);
-  using clock = std::chrono::steady_clock;
-  double total = 0.0, image_total = 0.0;
-  int timed = 0;
-  for (std::size_t i = 0; i < scans.size() && timed < runs; ++i) {
-    const core::ScanView view{times[i], scans[i]};
-    const bool warm = i >= static_cast<std::size_t>(dc.integrate_scans);
-    const auto t0 = clock::now();
-    stage.on_scan(view, true);
-    const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-    if (!warm) continue;
-    const auto t1 = clock::now();
-    const detect::RangeImage img = stage.image(times[i]);
-    image_total += std::chrono::duration<double, std::milli>(clock::now() - t1).count();
-    r.points_per_image = static_cast<int>(img.points().size());
-    total += ms;
-    r.max_ms = std::max(r.max_ms, ms);
-    ++timed;
-  }
-  r.runs = timed;
-  if (timed > 0) {
-    r.mean_ms = total / timed;
-    r.image_mean_ms = image_total / timed;
-  }
-  bench_sparse_worst(dc.builtin, r);
+  r.runs = t.runs;
+  r.points_per_image = t.points_per_image;
+  r.mean_ms = t.mean_ms;
+  r.max_ms = t.max_ms;
+  r.image_mean_ms = t.image_mean_ms;
+  bench_sparse_worst(detect::BuiltinDetectorConfig{}, r);
   return r;
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../pipeline/tracking_pipeline.hpp"
+#include "tracking_pipeline.hpp"
 #include "uavtrack/core/trajectory_error.hpp"
 #include "uavtrack/driver/capture_source.hpp"
 #include "uavtrack/recording/recorded_source.hpp"

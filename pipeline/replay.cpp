@@ -8,11 +8,11 @@
 #include <sstream>
 #include <thread>
 
-#include "../pipeline/bag_state_writer.hpp"
-#include "../pipeline/datagram_decoder.hpp"
-#include "../pipeline/status_timeline.hpp"
-#include "../pipeline/trajectory_files.hpp"
-#include "../pipeline/tum_reader.hpp"
+#include "bag_state_writer.hpp"
+#include "datagram_decoder.hpp"
+#include "status_timeline.hpp"
+#include "trajectory_files.hpp"
+#include "tum_reader.hpp"
 
 namespace uavtrack::replay {
 

@@ -8,11 +8,11 @@
 #include "uavtrack/core/scan.hpp"
 #include "uavtrack/core/scan_assembler.hpp"
 
-namespace uavtrack::detect_cli {
+namespace uavtrack::pipeline {
 
 // Calls on_scan for every scan; returns "" or the recording's error.
 std::string for_each_scan(const std::string& capture, const core::ScanAssemblerConfig& scan,
                           const std::function<void(const core::ScanView&)>& on_scan,
                           const std::string& topic = {});
 
-}  // namespace uavtrack::detect_cli
+}  // namespace uavtrack::pipeline

@@ -3,7 +3,7 @@
 #include "recorded_points.hpp"
 #include "uavtrack/recording/recorded_source.hpp"
 
-namespace uavtrack::detect_cli {
+namespace uavtrack::pipeline {
 
 std::string for_each_scan(const std::string& capture, const core::ScanAssemblerConfig& scan,
                           const std::function<void(const core::ScanView&)>& on_scan,
@@ -20,4 +20,4 @@ std::string for_each_scan(const std::string& capture, const core::ScanAssemblerC
   return opened.source->error();
 }
 
-}  // namespace uavtrack::detect_cli
+}  // namespace uavtrack::pipeline

@@ -1,0 +1,28 @@
+#pragma once
+// The cost of one detection run (range image of the integrated scans and the detector), timed
+// over recorded scans: `uavtrack detect --suite --markdown` and `uavtrack-bench detect` print it.
+
+#include <string>
+#include <vector>
+
+#include "uavtrack/core/point.hpp"
+
+namespace uavtrack::pipeline {
+
+struct DetectionTiming {
+  int runs = 0;
+  int points_per_image = 0;
+  double mean_ms = 0.0;
+  double max_ms = 0.0;
+  double image_mean_ms = 0.0;  // of which the range image
+};
+
+// Runs the default detection stage on every scan (scans[i] at times[i]) and times up to `runs`
+// runs, from the first scan with a whole window of scans behind it.
+DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>& scans,
+                                    const std::vector<core::TimeNs>& times, int runs);
+
+// The same over the first 3,000 scans of a recording; error set when it cannot be read.
+DetectionTiming time_detection_on_recording(const std::string& path, int runs, std::string& error);
+
+}  // namespace uavtrack::pipeline
