@@ -17,13 +17,14 @@ uavtrack_warnings(uavtrack_replay_bench)
 # The detector's cost on synthetic scans and on a capture's.
 add_library(uavtrack_detect_bench STATIC detect_bench.cpp)
 target_include_directories(uavtrack_detect_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(uavtrack_detect_bench PUBLIC uavtrack_pipeline uavtrack_synthetic)
+target_link_libraries(uavtrack_detect_bench PUBLIC uavtrack_pipeline uavtrack_synthetic
+                                            PRIVATE uavtrack_config_cli)
 uavtrack_warnings(uavtrack_detect_bench)
 
 add_library(uavtrack_bench_command STATIC bench_command.cpp)
 target_link_libraries(uavtrack_bench_command
   PUBLIC CLI11::CLI11 PRIVATE uavtrack_bench uavtrack_replay_bench uavtrack_driver_bench
-                              uavtrack_detect_bench)
+                              uavtrack_detect_bench uavtrack_config_cli)
 target_include_directories(uavtrack_bench_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 uavtrack_warnings(uavtrack_bench_command)
 

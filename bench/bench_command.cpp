@@ -5,6 +5,7 @@
 
 #include "bag_replay_bench.hpp"
 #include "detect_bench.hpp"
+#include "json_report.hpp"
 #include "pipeline_bench.hpp"
 #include "replay_bench.hpp"
 #include "tracker_bench.hpp"
@@ -16,7 +17,7 @@ namespace {
 void add_tracker(CLI::App& bench) {
   struct Args {
     TrackerBenchOptions options;
-    bool json = false;
+    config::JsonOutput json;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = bench.add_subcommand(
@@ -25,13 +26,10 @@ void add_tracker(CLI::App& bench) {
   c->add_option("--reference-scans", a->options.reference_scans, "Scans of the reference")
       ->check(CLI::Range(5, 10000));
   c->add_option("--seed", a->options.seed, "Seed of the synthetic stream");
-  c->add_flag("--json", a->json, "One JSON object on stdout");
+  config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const TrackerBenchResult r = run_tracker_bench(a->options);
-    if (a->json) {
-      std::printf("%s\n", to_json(r).c_str());
-      return;
-    }
+    if (!report_json("tracker", a->json, to_json(r))) return;
     std::printf("dual tracker, full windows (AST %d, ADT %d scans of %d points)\n", r.ast_window,
                 r.adt_window, r.points_per_scan);
     std::printf("  median %.1f us, p99 %.1f us per scan, %.3f allocations per scan\n",
@@ -45,7 +43,7 @@ void add_tracker(CLI::App& bench) {
 void add_replay(CLI::App& bench) {
   struct Args {
     ReplayBenchOptions options;
-    bool json = false;
+    config::JsonOutput json;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = bench.add_subcommand(
@@ -55,17 +53,14 @@ void add_replay(CLI::App& bench) {
       ->capture_default_str();
   c->add_option("--capture", a->options.capture, "Replay this capture instead");
   c->add_option("--init", a->options.init, "Start of the track for --capture (X,Y,Z)");
-  c->add_flag("--json", a->json, "One JSON object on stdout");
+  config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const ReplayBenchResult r = run_replay_bench(a->options);
     if (!r.error.empty()) {
       std::fprintf(stderr, "uavtrack-bench replay: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
-    if (a->json) {
-      std::printf("%s\n", to_json(r).c_str());
-      return;
-    }
+    if (!report_json("replay", a->json, to_json(r))) return;
     std::printf("replayed %.1f s of capture (%.0f MB, %llu packets) in %.3f s: %.0fx real time\n",
                 r.capture_seconds, r.capture_mb, static_cast<unsigned long long>(r.packets),
                 r.wall_seconds, r.realtime_factor);
@@ -76,7 +71,7 @@ void add_replay(CLI::App& bench) {
 void add_bag(CLI::App& bench) {
   struct Args {
     BagReplayBenchOptions options;
-    bool json = false;
+    config::JsonOutput json;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = bench.add_subcommand(
@@ -91,17 +86,14 @@ void add_bag(CLI::App& bench) {
       ->capture_default_str();
   c->add_option("--compression", a->options.compression, "Chunks: none, bz2 or lz4")
       ->capture_default_str();
-  c->add_flag("--json", a->json, "One JSON object on stdout");
+  config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const BagReplayBenchResult r = run_bag_replay_bench(a->options);
     if (!r.error.empty()) {
       std::fprintf(stderr, "uavtrack-bench bag: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
-    if (a->json) {
-      std::printf("%s\n", to_json(r).c_str());
-      return;
-    }
+    if (!report_json("bag", a->json, to_json(r))) return;
     std::printf("%.1f s of capture: pcap %.0f MB, bag %.0f MB (%llu CustomMsg, %llu points)\n",
                 r.capture_seconds, r.pcap_mb, r.bag_mb, static_cast<unsigned long long>(r.messages),
                 static_cast<unsigned long long>(r.points));
@@ -120,20 +112,20 @@ void add_bag(CLI::App& bench) {
 void add_decode(CLI::App& bench) {
   struct Args {
     std::size_t packets = 2'000'000;
-    bool json = false;
+    config::JsonOutput json;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c =
       bench.add_subcommand("decode", "Decoding Horizon data packets (type 2) into points");
   c->add_option("--packets", a->packets, "Packets decoded")->capture_default_str();
-  c->add_flag("--json", a->json, "One JSON object on stdout");
+  config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const driver::bench::DecodeBenchResult r = driver::bench::bench_decode(a->packets);
-    if (a->json) {
-      std::printf("{\"packets\": %zu, \"ns_per_packet\": %.1f, \"packets_per_second\": %.0f}\n",
+    char json[160];
+    std::snprintf(json, sizeof json,
+                  "{\"packets\": %zu, \"ns_per_packet\": %.1f, \"packets_per_second\": %.0f}",
                   r.packets, r.ns_per_packet, r.packets_per_second);
-      return;
-    }
+    if (!report_json("decode", a->json, json)) return;
     std::printf("%zu packets in %.3f s: %.1f ns per packet, %.2f M packets/s (%zu points)\n",
                 r.packets, r.seconds, r.ns_per_packet, r.packets_per_second / 1e6, r.points);
   });
@@ -141,7 +133,7 @@ void add_decode(CLI::App& bench) {
 void add_pipeline(CLI::App& bench) {
   struct Args {
     PipelineBenchOptions options;
-    bool json = false;
+    config::JsonOutput json;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = bench.add_subcommand(
@@ -160,14 +152,14 @@ void add_pipeline(CLI::App& bench) {
   c->add_option("--handoff-scans", a->options.handoff_scans,
                 "With --searching: detect.handoff_scans (0: detection on the tracker thread)")
       ->check(CLI::Range(0, 999));
-  c->add_flag("--json", a->json, "One JSON object on stdout");
+  config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const PipelineBenchResult r = run_pipeline_bench(a->options);
     if (!r.error.empty()) {
       std::fprintf(stderr, "uavtrack-bench pipeline: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
-    std::printf("%s%s", a->json ? to_json(r).c_str() : to_text(r).c_str(), a->json ? "\n" : "");
+    if (report_json("pipeline", a->json, to_json(r))) std::fputs(to_text(r).c_str(), stdout);
   });
 }
 }  // namespace

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "detection_timing.hpp"
+#include "json_report.hpp"
 #include "synthetic_stream.hpp"
 #include "uavtrack/detect/builtin_detector.hpp"
 #include "uavtrack/detect/sparse_track.hpp"
@@ -70,29 +71,28 @@ void add_detect_bench(CLI::App& bench) {
   struct Args {
     std::string capture;
     int runs = 200;
-    bool json = false;
+    config::JsonOutput json;
   };
   auto a = std::make_shared<Args>();
   CLI::App* c = bench.add_subcommand(
       "detect", "One detection run: range image of 30 scans and the built-in detector");
   c->add_option("--capture", a->capture, "A capture to take the scans from (default: synthetic)");
   c->add_option("--runs", a->runs, "Detection runs timed")->capture_default_str();
-  c->add_flag("--json", a->json, "One JSON object on stdout");
+  config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const DetectBenchResult r = bench_detect(a->capture, a->runs);
     if (!r.error.empty()) {
       std::fprintf(stderr, "uavtrack-bench detect: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
-    if (a->json) {
-      std::printf(
-          "{\"runs\": %d, \"points_per_image\": %d, \"mean_ms\": %.3f, \"max_ms\": %.3f, "
-          "\"image_mean_ms\": %.3f, \"sparse_points\": %d, \"sparse_worst_ms\": %.3f, "
-          "\"sparse_worst_side_m\": %.0f}\n",
-          r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms, r.sparse_points,
-          r.sparse_worst_ms, r.sparse_worst_side_m);
-      return;
-    }
+    char json[320];
+    std::snprintf(json, sizeof json,
+                  "{\"runs\": %d, \"points_per_image\": %d, \"mean_ms\": %.3f, \"max_ms\": %.3f, "
+                  "\"image_mean_ms\": %.3f, \"sparse_points\": %d, \"sparse_worst_ms\": %.3f, "
+                  "\"sparse_worst_side_m\": %.0f}",
+                  r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms, r.sparse_points,
+                  r.sparse_worst_ms, r.sparse_worst_side_m);
+    if (!bench::report_json("detect", a->json, json)) return;
     std::printf(
         "%d detection runs on %d points each: %.2f ms mean, %.2f ms max (range image "
         "alone %.2f ms)\n",

@@ -13,6 +13,7 @@
 #include "detect_suite.hpp"
 #include "detection_config.hpp"
 #include "detection_timing.hpp"
+#include "json_output.hpp"
 
 namespace uavtrack::detect_cli {
 
@@ -25,7 +26,7 @@ struct DetectArgs {
   std::string suite;
   std::string markdown;
   config::CommandConfigArgs config;
-  bool json = false;
+  config::JsonOutput json;  // file mode: one JSON line per detection
 };
 
 int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
@@ -47,6 +48,7 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
   std::uint64_t runs_seen = 0, detections = 0, images = 0;
   core::TimeNs t_first = -1;
   std::string write_error;
+  std::string json_lines;
   const std::string err = pipeline::for_each_scan(
       a.capture, cfg.scan,
       [&](const core::ScanView& scan) {
@@ -60,8 +62,10 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
         const auto& candidates = builtin ? builtin->candidates() : kNone;
         if (d) {
           ++detections;
-          if (a.json) {
-            std::printf(
+          if (a.json.wanted()) {
+            char line[512];
+            std::snprintf(
+                line, sizeof line,
                 "{\"t_s\": %.3f, \"sensor_t_ns\": %lld, \"x\": %.3f, \"y\": %.3f, \"z\": %.3f, "
                 "\"vx\": %.3f, \"vy\": %.3f, \"vz\": %.3f, \"range_m\": %.3f, \"points\": %d, "
                 "\"box\": [%d, %d, %d, %d], \"score\": %.3f}\n",
@@ -69,7 +73,9 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
                 d->position.z(), d->velocity.x(), d->velocity.y(), d->velocity.z(), d->range_m,
                 d->cluster_points, d->box.rect.x, d->box.rect.y, d->box.rect.width,
                 d->box.rect.height, d->score);
-          } else {
+            json_lines += line;
+          }
+          if (!a.json.to_stdout()) {
             std::printf(
                 "t=%8.3f s  UAV at (%.2f, %.2f, %.2f) m, %.1f m away, %d points, size %.2f x "
                 "%.2f x %.2f m, box %dx%d at (%d, %d), score %.2f\n",
@@ -98,8 +104,12 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
     std::fprintf(stderr, "uavtrack detect: %s\n", write_error.c_str());
     return 2;
   }
+  if (a.json.wanted() && !config::write_json(a.json, json_lines, write_error)) {
+    std::fprintf(stderr, "uavtrack detect: %s\n", write_error.c_str());
+    return 2;
+  }
   if (const auto* b = dynamic_cast<const detect::BuiltinDetector*>(&stage.detector());
-      b && !a.json) {
+      b && !a.json.to_stdout()) {
     const auto& c = b->counters();
     std::printf(
         "built-in detector: %llu small groups; rejected: %llu size, %llu tall group, %llu "
@@ -116,7 +126,7 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
         static_cast<unsigned long long>(c.sparse_tracks),
         static_cast<unsigned long long>(c.unconfirmed));
   }
-  if (!a.json)
+  if (!a.json.to_stdout())
     std::printf("%llu detection runs, %llu detections, %llu images written\n",
                 static_cast<unsigned long long>(runs_seen),
                 static_cast<unsigned long long>(detections),
@@ -138,14 +148,17 @@ int run_suite(const DetectArgs& a, const config::DaemonConfig& cfg) {
       std::fprintf(stderr, "uavtrack detect: %s\n", error.c_str());
       return 2;
     }
-    if (!a.json)
+    if (!a.json.to_stdout())
       std::fputs(figures_text({*f}).substr(0, figures_text({*f}).find('\n') + 1).c_str(), stdout);
     std::fflush(stdout);
     figures.push_back(std::move(*f));
   }
-  if (a.json) {
-    std::fputs(figures_json(figures).c_str(), stdout);
-  } else {
+  std::string json_error;
+  if (!config::write_json(a.json, figures_json(figures), json_error)) {
+    std::fprintf(stderr, "uavtrack detect: %s\n", json_error.c_str());
+    return 2;
+  }
+  if (!a.json.to_stdout()) {
     const std::string text = figures_text(figures);
     std::fputs(text.substr(text.rfind("UAV tracks")).c_str(), stdout);
   }
@@ -182,7 +195,8 @@ void add_detect_command(CLI::App& app) {
                 "A simulator output folder (NAME.pcap, .gt.tum, .info.json): measure the figures");
   c->add_option("--markdown", a->markdown, "With --suite: write the figures as Markdown");
   config::add_command_config_options(*c, a->config, "detect and tracker");
-  c->add_flag("--json", a->json, "JSON output");
+  config::add_json_option(*c, a->json,
+                          "The detections (one line each) or, with --suite, the figures");
   c->callback([a] {
     config::DaemonConfig cfg;
     if (a->config.given()) {

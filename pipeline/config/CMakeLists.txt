@@ -10,7 +10,7 @@ target_link_libraries(uavtrack_config PUBLIC uavtrack_core uavtrack_detect uavtr
                                              spdlog::spdlog PRIVATE yaml-cpp)
 uavtrack_warnings(uavtrack_config)
 
-add_library(uavtrack_config_cli STATIC config_cli.cpp command_config.cpp)
+add_library(uavtrack_config_cli STATIC config_cli.cpp command_config.cpp json_output.cpp)
 target_link_libraries(uavtrack_config_cli PUBLIC uavtrack_config CLI11::CLI11)
 target_compile_definitions(uavtrack_config_cli PRIVATE
   UAVTRACK_DEFAULT_CONFIG="${CMAKE_INSTALL_FULL_SYSCONFDIR}/uavtrack/uavtrack.yaml")

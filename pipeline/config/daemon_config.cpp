@@ -299,17 +299,11 @@ constexpr const char* kLcmUrlForm = "an LCM URL such as udpm://239.255.76.67:766
 #define UT_FIELD(path) \
   [](auto& c) -> auto& { return c.path; }
 
-std::vector<Field> make_schema() {
-  using core::Decay;
-  using core::Estimators;
-  using core::Feedback;
-  using core::FusionMethod;
-  using core::MotionModel;
-  using core::NoiseModel;
-  constexpr long long kIntMin = std::numeric_limits<int>::min();
-  constexpr long long kIntMax = std::numeric_limits<int>::max();
-  std::vector<Field> f;
-  // device
+constexpr long long kIntMin = std::numeric_limits<int>::min();
+constexpr long long kIntMax = std::numeric_limits<int>::max();
+
+// The keys of device: the LiDAR session.
+void add_device_fields(std::vector<Field>& f) {
   const auto code_ok = [](const std::string& s) {
     return s.size() <= 15 && std::all_of(s.begin(), s.end(), [](char ch) {
              return std::isalnum(static_cast<unsigned char>(ch)) != 0;
@@ -331,7 +325,10 @@ std::vector<Field> make_schema() {
                       kIntMax));
   f.push_back(number("device.heartbeat_timeout_s", UT_FIELD(device.heartbeat_timeout_s)));
   f.push_back(number("device.data_timeout_s", UT_FIELD(device.data_timeout_s)));
-  // scan
+}
+
+// The keys of scan and pipeline: scan assembly and the ring.
+void add_scan_fields(std::vector<Field>& f) {
   f.push_back(
       {"scan.period_s", "a number",
        [](const Node& n, DaemonConfig& c) {
@@ -346,7 +343,16 @@ std::vector<Field> make_schema() {
        [](const DaemonConfig& c) { return Node(static_cast<double>(c.scan.period_ns) * 1e-9); }});
   f.push_back(integer("scan.max_gap_scans", UT_FIELD(scan.max_gap_scans), kIntMin, kIntMax));
   f.push_back(integer("pipeline.ring_blocks", UT_FIELD(ring_blocks), 0, kIntMax));
-  // tracker
+}
+
+// The keys of tracker: the dual tracker.
+void add_tracker_fields(std::vector<Field>& f) {
+  using core::Decay;
+  using core::Estimators;
+  using core::Feedback;
+  using core::FusionMethod;
+  using core::MotionModel;
+  using core::NoiseModel;
   f.push_back(choice<MotionModel>("tracker.model", UT_FIELD(tracker.model),
                                   {{"imm", MotionModel::imm},
                                    {"ekf_ctrv", MotionModel::ekf_ctrv},
@@ -442,7 +448,10 @@ std::vector<Field> make_schema() {
       boolean("tracker.window_policy.speed_term", UT_FIELD(tracker.window_policy.speed_term)));
   f.push_back(boolean("tracker.window_policy.hold_min_points",
                       UT_FIELD(tracker.window_policy.hold_min_points)));
-  // track
+}
+
+// The keys of track: how tracks start.
+void add_track_fields(std::vector<Field>& f) {
   f.push_back(choice<InitMode>("track.init_mode", UT_FIELD(track.init_mode),
                                {{"command", InitMode::command},
                                 {"position", InitMode::position},
@@ -452,7 +461,10 @@ std::vector<Field> make_schema() {
   f.push_back(number("track.max_abs_position_m", UT_FIELD(track.max_abs_position_m)));
   f.push_back(number("track.max_abs_velocity_mps", UT_FIELD(track.max_abs_velocity_mps)));
   f.push_back(boolean("track.reacquire", UT_FIELD(track.reacquire)));
-  // detect
+}
+
+// The keys of detect: automatic initialisation.
+void add_detect_fields(std::vector<Field>& f) {
   f.push_back(integer("detect.integrate_scans", UT_FIELD(detect.integrate_scans), 1, 1000));
   f.push_back(integer("detect.every_scans", UT_FIELD(detect.every_scans), 1, 1000));
   f.push_back(integer("detect.handoff_scans", UT_FIELD(detect.handoff_scans), 0, 999));
@@ -505,7 +517,10 @@ std::vector<Field> make_schema() {
   f.push_back(integer("detect.yolo.class_id", UT_FIELD(detect.yolo.class_id), 0, 9999));
   f.push_back(number("detect.yolo.confidence", UT_FIELD(detect.yolo.confidence)));
   f.push_back(number("detect.yolo.iou", UT_FIELD(detect.yolo.iou)));
-  // lcm
+}
+
+// The keys of lcm: messages and commands.
+void add_lcm_fields(std::vector<Field>& f) {
   const auto channel_ok = [](const std::string& s) {
     return !s.empty() && s.size() <= 63 && std::all_of(s.begin(), s.end(), [](char ch) {
       return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-' ||
@@ -523,7 +538,10 @@ std::vector<Field> make_schema() {
   f.push_back(
       text("lcm.command_channel", UT_FIELD(lcm.command_channel), channel_form, false, channel_ok));
   f.push_back(number("lcm.status_period_s", UT_FIELD(lcm.status_period_s)));
-  // log
+}
+
+// The keys of log.
+void add_log_fields(std::vector<Field>& f) {
   f.push_back(choice<std::string>("log.level", UT_FIELD(log_level),
                                   {{"trace", "trace"},
                                    {"debug", "debug"},
@@ -532,6 +550,17 @@ std::vector<Field> make_schema() {
                                    {"error", "error"},
                                    {"critical", "critical"},
                                    {"off", "off"}}));
+}
+
+std::vector<Field> make_schema() {
+  std::vector<Field> f;
+  add_device_fields(f);
+  add_scan_fields(f);
+  add_tracker_fields(f);
+  add_track_fields(f);
+  add_detect_fields(f);
+  add_lcm_fields(f);
+  add_log_fields(f);
   return f;
 }
 

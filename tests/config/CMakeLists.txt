@@ -15,3 +15,4 @@ target_compile_definitions(service_unit_security PRIVATE
 uavtrack_add_test(config_lcm_url test_lcm_url.cpp LIBS uavtrack_config)
 uavtrack_add_test(config_log_throttle test_log_throttle.cpp LIBS uavtrack_config)
 uavtrack_add_test(service_udp_sockets test_udp_sockets.cpp LIBS uavtrack_service)
+uavtrack_add_test(config_json_output test_json_output.cpp LIBS uavtrack_config_cli)

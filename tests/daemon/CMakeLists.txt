@@ -38,5 +38,6 @@ add_dependencies(shipped_binary uavtrack uavtrack-bench)
 # The options every command that reads the configuration shares.
 uavtrack_add_test(shared_options test_shared_options.cpp)
 target_compile_definitions(shared_options PRIVATE UAVTRACK_BINARY="$<TARGET_FILE:uavtrack>"
+                                                  UAVTRACK_BENCH_BINARY="$<TARGET_FILE:uavtrack-bench>"
                                                   UAVTRACK_SAMPLES="${PROJECT_SOURCE_DIR}/pcap_samples")
-add_dependencies(shared_options uavtrack)
+add_dependencies(shared_options uavtrack uavtrack-bench)

@@ -28,7 +28,7 @@ TEST_CASE("uavtrack has no bench subcommand and does not replace operator new") 
 
 TEST_CASE("uavtrack-bench runs the tracker benchmark and counts allocations") {
   const Output r =
-      run(std::string(UAVTRACK_BENCH_BINARY) + " tracker --scans 10 --reference-scans 5 --json");
+      run(std::string(UAVTRACK_BENCH_BINARY) + " tracker --scans 10 --reference-scans 5 --json -");
   REQUIRE(r.exit_code == 0);
   CHECK(r.text.find("\"allocs_per_scan\"") != std::string::npos);
   CHECK(r.text.find("\"dual_us_median\"") != std::string::npos);

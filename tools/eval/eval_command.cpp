@@ -16,6 +16,7 @@
 #include "eval_plots.hpp"
 #include "eval_runner.hpp"
 #include "eval_tables.hpp"
+#include "json_output.hpp"
 #include "replay.hpp"
 
 namespace uavtrack::eval {
@@ -34,7 +35,7 @@ struct EvalArgs {
   std::string methods = "all";
   std::string start = "truth";
   unsigned jobs = 0;
-  std::string json;
+  config::JsonOutput json;
   std::string markdown;
   std::string findings;
   std::string plots;
@@ -152,10 +153,14 @@ int run(const EvalArgs& a) {
     return 2;
   }
   const std::string tables = format_tables(run.results) + format_alignment(run.results);
-  std::fputs(tables.c_str(), stdout);
+  if (!a.json.to_stdout()) std::fputs(tables.c_str(), stdout);
   bool ok = run.errors.empty();
   if (!a.markdown.empty()) ok = write_file(a.markdown, tables) && ok;
-  if (!a.json.empty()) ok = write_file(a.json, to_json(run.results)) && ok;
+  std::string json_error;
+  if (!config::write_json(a.json, to_json(run.results), json_error)) {
+    std::fprintf(stderr, "uavtrack eval: %s\n", json_error.c_str());
+    ok = false;
+  }
   if (!a.findings.empty())
     ok = write_file(a.findings, format_findings(check_findings(run.results))) && ok;
   if (!a.plots.empty()) {
@@ -165,8 +170,10 @@ int run(const EvalArgs& a) {
       ok = false;
     }
   }
-  std::printf("eval: %zu tracks x %zu methods = %zu replays in %.1f s with %u jobs\n",
-              run.results.tracks.size(), q.methods.size(), run.replays, run.wall_seconds, run.jobs);
+  std::fprintf(a.json.to_stdout() ? stderr : stdout,
+               "eval: %zu tracks x %zu methods = %zu replays in %.1f s with %u jobs\n",
+               run.results.tracks.size(), q.methods.size(), run.replays, run.wall_seconds,
+               run.jobs);
   return ok ? 0 : 1;
 }
 }  // namespace
@@ -201,7 +208,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::IsMember({"truth", "detect"}))
       ->capture_default_str();
   c->add_option("--jobs", args->jobs, "Replays run at once (default: one per core)");
-  c->add_option("--json", args->json, "Write every number as JSON");
+  config::add_json_option(*c, args->json, "Every number");
   c->add_option("--markdown", args->markdown, "Write the tables (Markdown)");
   c->add_option("--findings", args->findings,
                 "Write the paper's findings, checked against the numbers (Markdown)");
