@@ -1,7 +1,8 @@
 #pragma once
-// A built-in scene for the emulator's demo: a ground plane and a small target moving on a
-// horizontal circle in front of the sensor, scanned with a Horizon-like pattern over its field
-// of view (81.7 x 25.1 degrees).
+// A cheap point feed for the pipeline benchmark and the emulator's tests: a ground plane and a
+// small target moving on a horizontal circle in front of the sensor, scanned with a Horizon-like
+// pattern over its field of view (81.7 x 25.1 degrees). `uavtrack emulate` streams the
+// simulator's flight instead (tools/sim/emulator-demo.yaml).
 
 #include "uavtrack/driver/emulator/packet_feed.hpp"
 
