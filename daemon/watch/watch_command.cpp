@@ -129,8 +129,8 @@ void add_watch_command(CLI::App& app) {
       ->check(CLI::Range(0.05, 3600.0))
       ->capture_default_str();
   c->footer(
-      "Exit code 3 when nothing was received: no daemon on the same lcm.url, or no multicast "
-      "route (ip route add 224.0.0.0/4 dev lo).");
+      "Exit code 3 when nothing was received (no daemon on the same lcm.url), 1 when LCM cannot "
+      "open (no multicast route: ip route add 224.0.0.0/4 dev lo).");
   c->callback([args] {
     const int code = run(*args);
     if (code != 0) throw CLI::RuntimeError(code);
