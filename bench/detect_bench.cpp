@@ -6,7 +6,6 @@
 #include <memory>
 #include <random>
 
-#include "detection_timing.hpp"
 #include "json_report.hpp"
 #include "synthetic_stream.hpp"
 #include "uavtrack/detect/builtin_detector.hpp"
@@ -40,7 +39,6 @@ void bench_sparse_worst(const detect::BuiltinDetectorConfig& c, DetectBenchResul
 
 DetectBenchResult bench_detect(const std::string& capture, int runs) {
   DetectBenchResult r;
-  pipeline::DetectionTiming t;
   if (capture.empty()) {
     synthetic::StreamConfig sc;
     sc.slotted = true;  // 2,400 points per scan, no-returns as (0,0,0), like the Horizon
@@ -53,16 +51,11 @@ DetectBenchResult bench_detect(const std::string& capture, int runs) {
       scans.emplace_back(pts.begin(), pts.end());
       times.push_back(s.scan_time_ns());
     }
-    t = pipeline::time_detection_runs(scans, times, runs);
+    r.timing = pipeline::time_detection_runs(scans, times, runs);
   } else {
-    t = pipeline::time_detection_on_recording(capture, runs, r.error);
+    r.timing = pipeline::time_detection_on_recording(capture, runs, r.error);
     if (!r.error.empty()) return r;
   }
-  r.runs = t.runs;
-  r.points_per_image = t.points_per_image;
-  r.mean_ms = t.mean_ms;
-  r.max_ms = t.max_ms;
-  r.image_mean_ms = t.image_mean_ms;
   bench_sparse_worst(detect::BuiltinDetectorConfig{}, r);
   return r;
 }
@@ -90,13 +83,15 @@ void add_detect_bench(CLI::App& bench) {
                   "{\"runs\": %d, \"points_per_image\": %d, \"mean_ms\": %.3f, \"max_ms\": %.3f, "
                   "\"image_mean_ms\": %.3f, \"sparse_points\": %d, \"sparse_worst_ms\": %.3f, "
                   "\"sparse_worst_side_m\": %.0f}",
-                  r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms, r.sparse_points,
-                  r.sparse_worst_ms, r.sparse_worst_side_m);
+                  r.timing.runs, r.timing.points_per_image, r.timing.mean_ms, r.timing.max_ms,
+                  r.timing.image_mean_ms, r.sparse_points, r.sparse_worst_ms,
+                  r.sparse_worst_side_m);
     if (!bench::report_json("detect", a->json, json)) return;
     std::printf(
         "%d detection runs on %d points each: %.2f ms mean, %.2f ms max (range image "
         "alone %.2f ms)\n",
-        r.runs, r.points_per_image, r.mean_ms, r.max_ms, r.image_mean_ms);
+        r.timing.runs, r.timing.points_per_image, r.timing.mean_ms, r.timing.max_ms,
+        r.timing.image_mean_ms);
     std::printf(
         "sparse-track search at its bound (%d remembered points; slowest in a %.0f m cube): "
         "%.2f ms, within a detection run that finds no cluster\n",

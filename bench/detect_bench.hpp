@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "detection_timing.hpp"
+
 namespace CLI {
 class App;
 }
@@ -11,11 +13,7 @@ class App;
 namespace uavtrack::detect_cli {
 
 struct DetectBenchResult {
-  int runs = 0;
-  int points_per_image = 0;
-  double mean_ms = 0.0;
-  double max_ms = 0.0;
-  double image_mean_ms = 0.0;  // of which the range image
+  pipeline::DetectionTiming timing;  // runs, points per image, mean, max, of which the image
   // The sparse-track search at its bound: max_points remembered points in the cube (of three
   // sizes) where it is slowest, mean of 10 searches.
   int sparse_points = 0;

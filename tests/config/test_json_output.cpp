@@ -1,22 +1,14 @@
 // --json FILE|-: where the JSON goes, and a file that cannot be written.
 
 #include <catch2/catch.hpp>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "file_text.hpp"
 #include "json_output.hpp"
 #include "temp_dir.hpp"
 
 using uavtrack::config::JsonOutput;
 using uavtrack::config::write_json;
-
-namespace {
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-}  // namespace
 
 TEST_CASE("a JSON file gets the text with one newline at its end, replacing the file") {
   TempDir dir("json-output");
@@ -25,11 +17,11 @@ TEST_CASE("a JSON file gets the text with one newline at its end, replacing the 
   CHECK_FALSE(out.to_stdout());
   std::string error;
   REQUIRE(write_json(out, "{\"a\": 1}", error));
-  CHECK(read_file(out.path) == "{\"a\": 1}\n");
+  CHECK(read_file_text(out.path) == "{\"a\": 1}\n");
   REQUIRE(write_json(out, "{\"b\": 2}\n", error));  // already ends in a newline: none added
-  CHECK(read_file(out.path) == "{\"b\": 2}\n");
+  CHECK(read_file_text(out.path) == "{\"b\": 2}\n");
   REQUIRE(write_json(out, "", error));  // no detections: an empty JSON Lines file
-  CHECK(read_file(out.path).empty());
+  CHECK(read_file_text(out.path).empty());
   CHECK(error.empty());
 }
 

@@ -5,10 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "file_text.hpp"
 #include "program_output.hpp"
 #include "temp_dir.hpp"
 
@@ -22,11 +21,6 @@ std::uint64_t fnv1a(const std::string& bytes) {
     h *= 0x100000001b3ULL;
   }
   return h;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::string hex(std::uint64_t v) {
@@ -55,7 +49,7 @@ TEST_CASE("replaying the bundled captures gives the pinned states") {
                                pinned.name + " " + pinned.args + " --quiet --out " + out);
   INFO(pinned.name << " " << pinned.args << "\n" << replay.text);
   REQUIRE(replay.exit_code == 0);
-  const std::string states = read_file(out);
+  const std::string states = read_file_text(out);
   CHECK(states.size() > 1000);
   CHECK(hex(fnv1a(states)) == pinned.hash);
 }
