@@ -57,26 +57,32 @@ bool DetectionStage::keep(const core::ScanView& scan, bool run) {
 void DetectionStage::hold(bool on) { hold_ = on; }
 
 std::optional<detect::Detection> DetectionStage::detect(core::TimeNs t_ns) {
-  last_image_ = image_of(run_scans_, t_ns);
+  last_image_ = image_of(run_scans_, t_ns, run_content());
   ++counters_.runs;
   auto d = detector_->detect(*last_image_);
   if (d) ++counters_.detections;
   return d;
 }
 
-detect::RangeImage DetectionStage::image(core::TimeNs t_ns) const {
+detect::RangeImageContent DetectionStage::run_content() const {
+  return c_.build_pixels ? detect::RangeImageContent::pixels : detector_->reads();
+}
+
+detect::RangeImage DetectionStage::image(core::TimeNs t_ns,
+                                         detect::RangeImageContent content) const {
   std::vector<std::span<const core::Point>> scans(scans_.begin(), scans_.end());
-  return image_of(scans, t_ns);
+  return image_of(scans, t_ns, content);
 }
 
 detect::RangeImage DetectionStage::image_of(std::span<const std::span<const core::Point>> scans,
-                                            core::TimeNs t_ns) const {
+                                            core::TimeNs t_ns,
+                                            detect::RangeImageContent content) const {
   std::size_t n = 0;
   for (const auto& s : scans) n += s.size();
   all_.clear();
   all_.reserve(n);
   for (const auto& s : scans) all_.insert(all_.end(), s.begin(), s.end());
-  return detect::build_range_image(all_, c_.image, t_ns, workspace_);
+  return detect::build_range_image(all_, c_.image, t_ns, workspace_, content);
 }
 
 }  // namespace uavtrack::pipeline

@@ -33,6 +33,9 @@ struct DetectionStageConfig {
   detect::BuiltinDetectorConfig builtin;
   // Another detector (e.g. YOLOv5); empty: the built-in one.
   std::function<std::unique_ptr<detect::Detector>()> make_detector;
+  // Build every run's image with its pixels even when the detector reads only the points (the
+  // detect command's saved images); otherwise a run builds what the detector reads.
+  bool build_pixels = false;
   // Why make_detector cannot make its detector (e.g. a YOLO model file that does not load);
   // empty: it can. Commands check it before they start.
   std::string detector_error;
@@ -58,7 +61,10 @@ class DetectionStage {
   std::optional<detect::Detection> detect(core::TimeNs t_ns);
   void hold(bool on);
   // Builds the range image of the scans kept (for the detect command and the benchmark).
-  detect::RangeImage image(core::TimeNs t_ns) const;
+  detect::RangeImage image(core::TimeNs t_ns, detect::RangeImageContent content =
+                                                  detect::RangeImageContent::pixels) const;
+  // What a run builds: the pixels when the detector reads them or build_pixels asks for them.
+  detect::RangeImageContent run_content() const;
   const detect::RangeImage* last_image() const { return last_image_ ? &*last_image_ : nullptr; }
   detect::Detector& detector() { return *detector_; }
   // The tracker's static scene, for a detector that uses one.
@@ -68,7 +74,7 @@ class DetectionStage {
 
  private:
   detect::RangeImage image_of(std::span<const std::span<const core::Point>> scans,
-                              core::TimeNs t_ns) const;
+                              core::TimeNs t_ns, detect::RangeImageContent content) const;
 
   DetectionStageConfig c_;
   std::unique_ptr<detect::Detector> detector_;

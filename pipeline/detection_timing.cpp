@@ -15,7 +15,7 @@ DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>&
   dc.every_scans = 1;  // time every image; detection runs normally come every 10 scans
   DetectionStage stage(dc);
   using clock = std::chrono::steady_clock;
-  double total = 0.0, image_total = 0.0;
+  double total = 0.0, image_total = 0.0, pixels_total = 0.0;
   for (std::size_t i = 0; i < scans.size() && i < times.size() && r.runs < runs; ++i) {
     const core::ScanView view{times[i], scans[i]};
     const bool warm = i >= static_cast<std::size_t>(dc.integrate_scans);
@@ -24,8 +24,11 @@ DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>&
     const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
     if (!warm) continue;
     const auto t1 = clock::now();
-    const detect::RangeImage img = stage.image(times[i]);
-    image_total += std::chrono::duration<double, std::milli>(clock::now() - t1).count();
+    const detect::RangeImage img = stage.image(times[i], stage.run_content());
+    const auto t2 = clock::now();
+    stage.image(times[i], detect::RangeImageContent::pixels);
+    image_total += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    pixels_total += std::chrono::duration<double, std::milli>(clock::now() - t2).count();
     r.points_per_image = static_cast<int>(img.points().size());
     total += ms;
     r.max_ms = std::max(r.max_ms, ms);
@@ -34,6 +37,7 @@ DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>&
   if (r.runs > 0) {
     r.mean_ms = total / r.runs;
     r.image_mean_ms = image_total / r.runs;
+    r.pixels_mean_ms = pixels_total / r.runs;
   }
   return r;
 }

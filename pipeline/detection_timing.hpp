@@ -14,7 +14,8 @@ struct DetectionTiming {
   int points_per_image = 0;
   double mean_ms = 0.0;
   double max_ms = 0.0;
-  double image_mean_ms = 0.0;  // of which the range image
+  double image_mean_ms = 0.0;   // of which the range image, as the run builds it
+  double pixels_mean_ms = 0.0;  // the range image with its pixels (what an image detector reads)
 };
 
 // Runs the default detection stage on every scan (scans[i] at times[i]) and times up to `runs`

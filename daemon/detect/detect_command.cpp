@@ -44,6 +44,7 @@ int run_capture(const DetectArgs& a, const config::DaemonConfig& cfg) {
     std::fprintf(stderr, "uavtrack detect: %s\n", dc.detector_error.c_str());
     return 2;
   }
+  dc.build_pixels = !a.save_images.empty();  // the saved images draw on the range image
   pipeline::DetectionStage stage(dc);
   std::uint64_t runs_seen = 0, detections = 0, images = 0;
   core::TimeNs t_first = -1;

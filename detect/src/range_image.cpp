@@ -4,8 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <boost/sort/spreadsort/integer_sort.hpp>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "uavtrack/detect/polynomial_atan2.hpp"
 
@@ -124,42 +126,59 @@ bool RangeImage::project(float x, float y, float z, int& u, int& v) const {
   return Grid(config_).pixel(x, y, z, u, v);
 }
 
+const cv::Mat& RangeImage::pixels(const cv::Mat& m) const {
+  if (!has_pixels_)
+    throw std::logic_error("range image: built without its pixels (RangeImageContent::points)");
+  return m;
+}
+
+std::pair<std::size_t, std::size_t> RangeImage::entries_of(std::size_t p0, std::size_t p1) const {
+  const auto begin = pixel_of_entry_.begin();
+  const auto first = std::lower_bound(begin, pixel_of_entry_.end(), p0);
+  const auto last = std::lower_bound(first, pixel_of_entry_.end(), p1);
+  return {static_cast<std::size_t>(first - begin), static_cast<std::size_t>(last - begin)};
+}
+
 std::span<const std::uint32_t> RangeImage::points_in_pixel(int u, int v) const {
-  if (u < 0 || v < 0 || u >= width() || v >= height() || pixel_start_.empty()) return {};
+  if (u < 0 || v < 0 || u >= width() || v >= height()) return {};
   const auto p =
       static_cast<std::size_t>(v) * static_cast<std::size_t>(width()) + static_cast<std::size_t>(u);
-  return std::span<const std::uint32_t>(order_).subspan(pixel_start_[p],
-                                                        pixel_start_[p + 1] - pixel_start_[p]);
+  const auto [first, last] = entries_of(p, p + 1);
+  return std::span<const std::uint32_t>(order_).subspan(first, last - first);
 }
 
 std::vector<std::uint32_t> RangeImage::points_in_box(const cv::Rect& box) const {
   const cv::Rect r = box & cv::Rect(0, 0, width(), height());
   std::vector<std::uint32_t> out;
-  for (int v = r.y; v < r.y + r.height; ++v)
-    for (int u = r.x; u < r.x + r.width; ++u) {
-      const auto s = points_in_pixel(u, v);
-      out.insert(out.end(), s.begin(), s.end());
-    }
+  for (int v = r.y; v < r.y + r.height; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * static_cast<std::size_t>(width());
+    const auto [first, last] = entries_of(row + static_cast<std::size_t>(r.x),
+                                          row + static_cast<std::size_t>(r.x + r.width));
+    out.insert(out.end(), order_.begin() + static_cast<std::ptrdiff_t>(first),
+               order_.begin() + static_cast<std::ptrdiff_t>(last));
+  }
   return out;
 }
 
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
                              core::TimeNs t_ns) {
   RangeImageWorkspace workspace;
-  return build_range_image(points, config, t_ns, workspace);
+  return build_range_image(points, config, t_ns, workspace, RangeImageContent::pixels);
 }
 
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
-                             core::TimeNs t_ns, RangeImageWorkspace& ws) {
+                             core::TimeNs t_ns, RangeImageWorkspace& ws,
+                             RangeImageContent content) {
   RangeImage img;
   img.config_ = config;
   img.t_ns = t_ns;
+  img.has_pixels_ = content == RangeImageContent::pixels;
   const Grid grid(config);
   const int w = config.width, h = config.height;
   const auto npix = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   using Cell = RangeImageWorkspace::Cell;
   std::vector<Cell>& cells = ws.cells;
-  cells.assign(npix, Cell{});
+  if (img.has_pixels_) cells.assign(npix, Cell{});
 
   // Pass 1: the pixel of every point with a direction, -1 for none (zero, NaN, outside), and
   // -2 - pixel for a return beyond max_range_m.
@@ -181,12 +200,14 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
     pixel[i] = range2(p) > max_r2 ? -2 - px : px;
   }
 
-  // Pass 2: what the returns add up to per pixel. The cells are spread over megabytes and the
-  // points jump between them, so each one is fetched a few points ahead.
+  // Pass 2: the points kept and their pixels; with the pixels, what the returns add up to per
+  // pixel. The cells are spread over megabytes and the points jump between them, so each one is
+  // fetched a few points ahead.
   img.points_.reserve(points.size());
+  ws.entries.clear();
   constexpr std::size_t kAhead = 8;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (i + kAhead < points.size()) {
+    if (img.has_pixels_ && i + kAhead < points.size()) {
       const int ahead = pixel[i + kAhead];
       if (ahead != -1)
         __builtin_prefetch(&cells[static_cast<std::size_t>(ahead >= 0 ? ahead : -2 - ahead)], 1);
@@ -194,19 +215,31 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
     const int code = pixel[i];
     if (code == -1) continue;
     if (code < -1) {  // a return beyond the range: background in this direction
+      if (!img.has_pixels_) continue;
       Cell& cell = cells[static_cast<std::size_t>(-2 - code)];
       if (cell.count == 0) cell.nearest_m = -1.0F;
-      pixel[i] = -1;
       continue;
     }
     const core::Point& p = points[i];
-    Cell& cell = cells[static_cast<std::size_t>(code)];
+    ws.entries.push_back(static_cast<std::uint64_t>(code) << 32 | img.points_.size());
     img.points_.push_back(p);
+    if (!img.has_pixels_) continue;
+    Cell& cell = cells[static_cast<std::size_t>(code)];
     const auto r = static_cast<float>(std::sqrt(range2(p)));
     if (cell.count == 0 || r < cell.nearest_m) cell.nearest_m = r;
     cell.reflectivity_sum += p.reflectivity;
     ++cell.count;
   }
+
+  // The points by pixel, each pixel's in input order (the keys are unique: pixel, then index).
+  boost::sort::spreadsort::integer_sort(ws.entries.begin(), ws.entries.end());
+  img.pixel_of_entry_.resize(ws.entries.size());
+  img.order_.resize(ws.entries.size());
+  for (std::size_t k = 0; k < ws.entries.size(); ++k) {
+    img.pixel_of_entry_[k] = static_cast<std::uint32_t>(ws.entries[k] >> 32);
+    img.order_[k] = static_cast<std::uint32_t>(ws.entries[k]);
+  }
+  if (!img.has_pixels_) return img;
 
   // (0,0,0) points: a fired direction without a return. Their direction is interpolated from the
   // nearest points with a direction before and after them on the same laser line.
@@ -243,17 +276,15 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
   }
 
   // Per pixel: class, nearest range, value wd * distance' + wi * intensity' (near and bright are
-  // light), the histogram of the lit values, and the end of the pixel's points in the CSR.
+  // light), and the histogram of the lit values.
   img.classes_.create(h, w, CV_8UC1);
   img.range_.create(h, w, CV_32FC1);
   img.image_.create(h, w, CV_8UC1);
   ws.unscanned.create(h, w, CV_8UC1);
-  img.pixel_start_.resize(npix + 1);
   const double wsum = config.distance_weight + config.intensity_weight;
   const double wd = config.distance_weight / wsum, wi = config.intensity_weight / wsum;
   const auto empty_value = static_cast<std::uint8_t>(config.no_return_value);
   std::array<int, 256> hist{};
-  std::uint32_t end = 0;
   bool any_unscanned = false;
   for (int v = 0; v < h; ++v) {
     const Cell* row = cells.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
@@ -261,11 +292,8 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
     auto* rng = img.range_.ptr<float>(v);
     auto* px = img.image_.ptr<std::uint8_t>(v);
     auto* unscanned = ws.unscanned.ptr<std::uint8_t>(v);
-    std::uint32_t* ends = img.pixel_start_.data() + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
       const Cell& c = row[u];
-      end += c.count;
-      ends[u] = end;
       unscanned[u] = 0;
       if (c.count > 0) {
         const double d = 1.0 - static_cast<double>(c.nearest_m) / config.max_range_m;
@@ -288,13 +316,6 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
       }
     }
   }
-  img.pixel_start_[npix] = end;
-
-  // CSR of the points per pixel (indices into points_, which kept input order): filled from the
-  // back, each pixel's end counts down to its start.
-  img.order_.resize(img.points_.size());
-  for (std::size_t i = points.size(), k = img.points_.size(); i-- > 0;)
-    if (pixel[i] >= 0) img.order_[--img.pixel_start_[static_cast<std::size_t>(pixel[i])]] = --k;
 
   if (config.equalize) {
     const std::array<std::uint8_t, 256> lut = equalisation_lut(hist);

@@ -1,6 +1,10 @@
 // Range image: projection geometry, pixel classes, the points behind a pixel or a box.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <opencv2/core.hpp>
+#include <random>
+#include <stdexcept>
 
 #include "detect_test_clouds.hpp"
 #include "uavtrack/detect/range_image.hpp"
@@ -129,6 +133,60 @@ TEST_CASE("points_in_box returns the indices of the points in the box, clipped t
   CHECK(inside.size() == 10);
   CHECK(img.points_in_box(cv::Rect(-100, -100, 1000, 1000)).size() == 11);
   CHECK(img.points_in_box(cv::Rect(500, 500, 3, 3)).empty());
+}
+
+TEST_CASE("a pixel's points and a box's come in input order, pixel by pixel along the rows") {
+  // Two pixels of one row and one of the row below, their points interleaved in the input.
+  const std::vector<core::Point> pts{point(10, 0, 0), point(10, -0.35, 0), point(10, -0.01, 0),
+                                     point(10, 0, -0.2), point(10, -0.36, 0)};
+  const auto img = detect::build_range_image(pts, small_config());
+  int u = 0, v = 0, u2 = 0, v2 = 0;
+  REQUIRE(img.project(10.0F, 0.0F, 0.0F, u, v));
+  REQUIRE(img.project(10.0F, -0.35F, 0.0F, u2, v2));
+  REQUIRE(v2 == v);
+  REQUIRE(u2 == u + 2);
+  const auto first = img.points_in_pixel(u, v);
+  CHECK(std::vector<std::uint32_t>(first.begin(), first.end()) == std::vector<std::uint32_t>{0, 2});
+  const auto second = img.points_in_pixel(u2, v2);
+  CHECK(std::vector<std::uint32_t>(second.begin(), second.end()) ==
+        std::vector<std::uint32_t>{1, 4});
+  CHECK(img.points_in_pixel(u + 1, v).empty());
+  CHECK(img.points_in_box(cv::Rect(u, v, 3, 2)) == std::vector<std::uint32_t>{0, 2, 1, 4, 3});
+}
+
+TEST_CASE("an image built without its pixels has the same points per pixel and box") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> lateral(-8.0F, 8.0F), height(-1.5F, 1.5F);
+  std::vector<core::Point> pts;
+  for (int i = 0; i < 5000; ++i)
+    pts.push_back(i % 17 == 0 ? point(0, 0, 0) : point(10, lateral(rng), height(rng), i % 256));
+  pts.push_back(point(60, 0, 0));  // beyond the range
+  const auto c = small_config();
+  detect::RangeImageWorkspace ws;
+  const auto full = detect::build_range_image(pts, c, 0, ws, detect::RangeImageContent::pixels);
+  const auto bare = detect::build_range_image(pts, c, 0, ws, detect::RangeImageContent::points);
+  CHECK(full.has_pixels());
+  CHECK_FALSE(bare.has_pixels());
+  CHECK_THROWS_AS(bare.image(), std::logic_error);
+  CHECK_THROWS_AS(bare.classes(), std::logic_error);
+  CHECK_THROWS_AS(bare.range(), std::logic_error);
+  REQUIRE(bare.points().size() == full.points().size());
+  CHECK(bare.points().size() == 5000 - 5000 / 17 - 1);
+  std::size_t listed = 0;
+  for (int v = 0; v < c.height; ++v)
+    for (int u = 0; u < c.width; ++u) {
+      const auto a = full.points_in_pixel(u, v), b = bare.points_in_pixel(u, v);
+      REQUIRE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
+      listed += a.size();
+    }
+  CHECK(listed == full.points().size());
+  for (const cv::Rect box :
+       {cv::Rect(3, 2, 10, 7), cv::Rect(-5, -5, 200, 200), cv::Rect(79, 19, 1, 1)})
+    CHECK(full.points_in_box(box) == bare.points_in_box(box));
+  // The same workspace builds the pixels again after a build without them.
+  const auto again = detect::build_range_image(pts, c, 0, ws, detect::RangeImageContent::pixels);
+  CHECK(cv::countNonZero(again.image() != full.image()) == 0);
+  CHECK(cv::countNonZero(again.classes() != full.classes()) == 0);
 }
 
 TEST_CASE("range image configuration errors name the parameter") {

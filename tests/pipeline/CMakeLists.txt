@@ -13,3 +13,5 @@ uavtrack_add_test(pipeline_replay_recordings test_replay_recordings.cpp
 target_compile_definitions(pipeline_replay_recordings PRIVATE
   UAVTRACK_DEBIAN_PYTHON="${UAVTRACK_DEBIAN_PYTHON}"
   UAVTRACK_PCAP_TO_BAG_SCRIPT="${CMAKE_SOURCE_DIR}/tests/recording/pcap_to_custom_bag.py")
+uavtrack_add_test(pipeline_detection_stage test_detection_stage.cpp
+                  LIBS uavtrack_pipeline uavtrack_synthetic_capture)

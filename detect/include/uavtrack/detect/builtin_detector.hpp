@@ -94,6 +94,8 @@ class BuiltinDetector final : public Detector {
   ~BuiltinDetector() override;
   std::optional<Detection> detect(const RangeImage& image) override;
   std::string_view name() const override { return "builtin"; }
+  // Its points and where they fall: it never looks at a pixel's value.
+  RangeImageContent reads() const override { return RangeImageContent::points; }
 
   const BuiltinCounters& counters() const { return counters_; }
   void use_static_scene(const core::StaticScene* scene) override;

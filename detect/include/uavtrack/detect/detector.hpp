@@ -19,6 +19,9 @@ class Detector {
   // static scene) may learn from every image it is given.
   virtual std::optional<Detection> detect(const RangeImage& image) = 0;
   virtual std::string_view name() const = 0;
+  // What of the range image it reads; the detection stage builds no more. Pixels unless a
+  // detector says it reads only the points.
+  virtual RangeImageContent reads() const { return RangeImageContent::pixels; }
   // The static scene the tracker learns, shared with a detector that uses one (it must outlive
   // the detector's use); nullptr: the detector learns its own from the images, if it needs one.
   virtual void use_static_scene(const core::StaticScene* /*scene*/) {}

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "uavtrack/core/config_error.hpp"
@@ -35,6 +36,12 @@ struct RangeImageConfig {
 };
 core::ConfigErrors validate(const RangeImageConfig& c);
 
+// What a build makes: the projected points and the pixel each falls into (all the built-in
+// detector reads), or those and the pixels: the 8-bit image, its classes and ranges (what an image
+// detector such as YOLO reads). The pixels are most of the cost: the hole fill and the speck
+// removal visit every pixel, however few points there are.
+enum class RangeImageContent : std::uint8_t { points, pixels };
+
 // What a pixel holds.
 enum class PixelClass : std::uint8_t {
   unscanned = 0,  // no ray of the integrated scans went there: filled from neighbours
@@ -51,11 +58,14 @@ class RangeImage {
   int width() const { return config_.width; }
   int height() const { return config_.height; }
 
+  // Built with RangeImageContent::pixels; image(), classes() and range() throw std::logic_error
+  // on an image built without them.
+  bool has_pixels() const { return has_pixels_; }
   // The final 8-bit image (CV_8UC1): what a detector looks at.
-  const cv::Mat& image() const { return image_; }
+  const cv::Mat& image() const { return pixels(image_); }
   // Per pixel: PixelClass (CV_8UC1), and the nearest range in metres (CV_32FC1, 0 when none).
-  const cv::Mat& classes() const { return classes_; }
-  const cv::Mat& range() const { return range_; }
+  const cv::Mat& classes() const { return pixels(classes_); }
+  const cv::Mat& range() const { return pixels(range_); }
 
   // The integrated points that were projected (within max_range_m), in input order.
   std::span<const core::Point> points() const { return points_; }
@@ -70,12 +80,18 @@ class RangeImage {
 
  private:
   friend RangeImage build_range_image(std::span<const core::Point>, const RangeImageConfig&,
-                                      core::TimeNs, RangeImageWorkspace&);
+                                      core::TimeNs, RangeImageWorkspace&, RangeImageContent);
+  const cv::Mat& pixels(const cv::Mat& m) const;
+  // The entries [first, last) of the pixels p0 <= p < p1 (row-major pixel numbers).
+  std::pair<std::size_t, std::size_t> entries_of(std::size_t p0, std::size_t p1) const;
+
   RangeImageConfig config_;
+  bool has_pixels_ = false;
   cv::Mat image_, classes_, range_;
   std::vector<core::Point> points_;
-  std::vector<std::uint32_t>
-      pixel_start_;  // CSR: pixel p's points are order_[start[p], start[p+1])
+  // One entry per point of points_, sorted by pixel and within a pixel in input order: the
+  // point's pixel (row-major) and its index into points_. Sized by the points, not the pixels.
+  std::vector<std::uint32_t> pixel_of_entry_;
   std::vector<std::uint32_t> order_;
 };
 
@@ -90,7 +106,8 @@ struct RangeImageWorkspace {
     std::uint32_t count = 0;  // returns within max_range_m
   };
   std::vector<Cell> cells;
-  std::vector<int> pixel;  // per input point: its pixel, -1 for none
+  std::vector<int> pixel;              // per input point: its pixel, -1 for none
+  std::vector<std::uint64_t> entries;  // pixel << 32 | index into the image's points, to sort
   std::vector<int> speck_labels;
   cv::Mat unscanned, dark, components, stats, centroids, specks;
   NearestFillWorkspace fill;
@@ -100,8 +117,10 @@ struct RangeImageWorkspace {
 // directions without a return; see detect/README.md for how their direction is recovered.
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
                              core::TimeNs t_ns = 0);
-// The same, reusing the workspace's buffers (the result is identical).
+// The same, reusing the workspace's buffers (the result is identical), with the pixels or without.
+// Without them, points() and the points per pixel or box are the same as with them.
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
-                             core::TimeNs t_ns, RangeImageWorkspace& workspace);
+                             core::TimeNs t_ns, RangeImageWorkspace& workspace,
+                             RangeImageContent content = RangeImageContent::pixels);
 
 }  // namespace uavtrack::detect
