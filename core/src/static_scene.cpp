@@ -62,8 +62,7 @@ StaticScene::StaticScene(const StaticSceneConfig& config)
       inv_voxel_(1.0 / config.voxel_m),
       bin_ns_(std::max<TimeNs>(1, std::llround(config.bin_s * 1e9))),
       lambda_(std::exp(-config.bin_s / config.memory_s)),
-      table_(kInitialCapacity),
-      spare_(kInitialCapacity) {
+      table_(kInitialCapacity) {
   decay_of_.resize(kDecayTable);
   for (int k = 0; k < kDecayTable; ++k)
     decay_of_[static_cast<std::size_t>(k)] = std::pow(lambda_, k);
@@ -71,6 +70,8 @@ StaticScene::StaticScene(const StaticSceneConfig& config)
 
 void StaticScene::clear() {
   std::fill(table_.begin(), table_.end(), Voxel{});
+  old_ = Table{};
+  next_ = Table{};
   size_ = 0;
   started_ = false;
   newest_ = 0;
@@ -91,67 +92,103 @@ std::uint64_t StaticScene::key_of(float x, float y, float z) const {
 
 std::uint64_t StaticScene::key_of_cell(double fx, double fy, double fz) {
   const double reach = static_cast<double>(kAxisReach);
-  if (!(std::abs(fx) <= reach && std::abs(fy) <= reach && std::abs(fz) <= reach)) return kEmpty;
+  if (!(std::abs(fx) <= reach && std::abs(fy) <= reach && std::abs(fz) <= reach)) return kNoKey;
   return pack(static_cast<std::int64_t>(fx), static_cast<std::int64_t>(fy),
               static_cast<std::int64_t>(fz));
 }
 
-const StaticScene::Voxel* StaticScene::find(std::uint64_t k) const {
-  const std::size_t mask = table_.size() - 1;
+template <typename T>
+auto StaticScene::probe(T& t, std::uint64_t k) -> decltype(&t[0]) {
+  const std::size_t mask = t.size() - 1;
   for (std::size_t s = mix(k) & mask;; s = (s + 1) & mask) {
-    const Voxel& v = table_[s];
+    auto& v = t[s];
     if (key(v) == k) return &v;
-    if (v.word == kEmpty) return nullptr;
+    if (v.word == kFree) return nullptr;
   }
 }
 
-StaticScene::Voxel* StaticScene::find(std::uint64_t k) {
-  return const_cast<Voxel*>(std::as_const(*this).find(k));  // the same look-up, for writing
+const StaticScene::Voxel* StaticScene::find(std::uint64_t k) const {
+  if (const Voxel* v = probe(table_, k)) return v;
+  if (old_.empty()) return nullptr;
+  const Voxel* v = probe(old_, k);
+  return v != nullptr && !forgotten(*v, old_newest_) ? v : nullptr;
 }
 
-StaticScene::Voxel& StaticScene::find_or_insert(std::uint64_t k) {
-  const std::size_t mask = table_.size() - 1;
-  for (std::size_t s = mix(k) & mask;; s = (s + 1) & mask) {
-    Voxel& v = table_[s];
-    if (key(v) == k) return v;
-    if (v.word == kEmpty) {
-      v = Voxel{k, 0.0F, 0};
-      ++size_;
-      return v;
-    }
-  }
+StaticScene::Voxel* StaticScene::find_or_move(std::uint64_t k) {
+  if (Voxel* v = probe(table_, k)) return v;
+  if (old_.empty()) return nullptr;
+  Voxel* v = probe(old_, k);
+  if (v == nullptr) return nullptr;
+  const Voxel moved = *v;
+  v->word = kNoKey;  // moved (or dropped): lookups in the old table go on past it
+  return forgotten(moved, old_newest_) ? nullptr : &place(moved);
 }
 
-void StaticScene::insert_moved(const Voxel& v) {
+StaticScene::Voxel& StaticScene::place(const Voxel& v) {
   const std::size_t mask = table_.size() - 1;
   for (std::size_t s = mix(key(v)) & mask;; s = (s + 1) & mask)
-    if (table_[s].word == kEmpty) {
-      table_[s] = v;
-      ++size_;
-      return;
-    }
+    if (table_[s].word == kFree) return table_[s] = v;
 }
 
-bool StaticScene::forgotten(const Voxel& v) const {
-  return v.score * decay(newest_ - std::min(newest_, v.last_bin)) < kForgotten;
+StaticScene::Voxel& StaticScene::insert_new(std::uint64_t k) {
+  ++size_;
+  return place(Voxel{k, 0.0F, 0});
+}
+
+bool StaticScene::forgotten(const Voxel& v, std::uint32_t newest) const {
+  return v.score * decay(newest - std::min(newest, v.last_bin)) < kForgotten;
 }
 
 void StaticScene::make_room() {
   // The voxels long forgotten are dropped; the table grows (to four times the voxels kept) only
-  // when the scene itself has grown. The spare table is reused: no allocation at a steady size.
+  // when the scene itself has grown. Here the table is read once and the new one cleared; moving
+  // the voxels, the most work, is spread over the next learn() calls (move_some).
+  move_some(old_.size());  // room made before is finished first
   std::size_t live = 0;
-  for (const Voxel& v : table_)
-    if (v.word != kEmpty && !forgotten(v)) ++live;
+  for (std::size_t s = 0; s < table_.size(); ++s) {
+    const Voxel& v = table_[s];
+    if (v.word != kFree && !forgotten(v, newest_)) ++live;
+  }
   std::size_t capacity = table_.size();
   while (capacity < kMaxCapacity && capacity < 4 * (live + 1)) capacity *= 2;
   if (2 * (live + 1) > capacity) return;  // at the bound: learn refuses new voxels
-  if (spare_.size() != capacity) spare_.resize(capacity);
-  std::fill(spare_.begin(), spare_.end(), Voxel{});
-  std::swap(table_, spare_);
-  size_ = 0;
-  for (const Voxel& v : spare_)
-    if (v.word != kEmpty && !forgotten(v)) insert_moved(v);
+  growth_ = capacity / table_.size();
+  Table fresh = next_.capacity() == capacity ? std::move(next_) : Table();
+  next_ = Table();
+  fresh.resize(capacity);  // what prepare_room has not cleared yet
+  old_ = std::exchange(table_, std::move(fresh));
+  old_next_ = 0;
+  old_newest_ = newest_;
+  size_ = live;
   ground_valid_ = false;
+}
+
+void StaticScene::prepare_room() {
+  // From a quarter full on, in slices paced by the voxels added since the last call, so that the
+  // table is ready when the old one is half full (the first touch of memory is costly).
+  const std::size_t added = size_ - std::min(size_, size_at_prepare_);
+  size_at_prepare_ = size_;
+  if (!old_.empty() || 4 * size_ < table_.size()) return;
+  const std::size_t want = std::min(kMaxCapacity, growth_ * table_.size());
+  if (next_.capacity() != want) {
+    next_ = Table();
+    next_.reserve(want);
+  }
+  const std::size_t left = want - next_.size();
+  const std::size_t room = table_.size() / 2 - std::min(table_.size() / 2, size_);
+  const std::size_t slice =
+      std::max<std::size_t>(4096, 2 * left * added / std::max<std::size_t>(1, room));
+  next_.resize(std::min(want, next_.size() + slice));
+}
+
+void StaticScene::move_some(std::size_t slots) {
+  if (old_.empty()) return;
+  const std::size_t end = std::min(old_.size(), old_next_ + slots);
+  for (; old_next_ < end; ++old_next_) {
+    const Voxel& v = old_[old_next_];
+    if (v.word != kFree && v.word != kNoKey && !forgotten(v, old_newest_)) place(v);
+  }
+  if (old_next_ == old_.size()) old_ = Table{};
 }
 
 std::uint32_t StaticScene::bin_of(TimeNs t) {
@@ -185,13 +222,17 @@ void StaticScene::learn(std::span<const Point> points, const ExclusionZone* exce
   const float ey = except ? static_cast<float>(except->centre.y()) : 0.0F;
   const float ez = except ? static_cast<float>(except->centre.z()) : 0.0F;
   const float er2 = except ? static_cast<float>(except->radius_m * except->radius_m) : -1.0F;
-  std::uint64_t last_key = kEmpty;
+  // A slice of the table being moved, more than the points can add: the move ends before the new
+  // table fills up.
+  move_some(8 * points.size() + 4096);
+  prepare_room();
+  std::uint64_t last_key = kNoKey;
   std::uint32_t last_bin = 0;
   // In chunks: first the voxel keys of the points to learn (nothing but arithmetic), then the
   // points in order as one at a time, each voxel's slot fetched a few points ahead (the table is
   // larger than the caches and the points jump around it).
   struct Learnable {
-    std::uint64_t key;  // kEmpty beyond the keys' reach (its time still counts)
+    std::uint64_t key;  // kNoKey beyond the keys' reach (its time still counts)
     std::uint32_t index;
     std::uint8_t step;  // height in the voxel, 1/255 of it
   };
@@ -213,22 +254,26 @@ void StaticScene::learn(std::span<const Point> points, const ExclusionZone* exce
       chunk[n++] = {k, static_cast<std::uint32_t>(i), static_cast<std::uint8_t>(step)};
     }
     for (std::size_t j = 0; j < n; ++j) {
-      if (j + kAhead < n && chunk[j + kAhead].key != kEmpty)
+      if (j + kAhead < n && chunk[j + kAhead].key != kNoKey)
         __builtin_prefetch(&table_[mix(chunk[j + kAhead].key) & (table_.size() - 1)], 1);
       const Learnable& l = chunk[j];
       const std::uint32_t bin = bin_of(points[l.index].t_ns);
       const std::uint64_t k = l.key;
-      if (k == kEmpty) continue;
+      if (k == kNoKey) continue;
       // Consecutive points often fall in one voxel in one bin: nothing more to count.
       if (k == last_key && bin == last_bin) continue;
-      if (2 * (size_ + 1) > table_.size() && find(k) == nullptr) {
-        make_room();
+      Voxel* found = find_or_move(k);
+      if (found == nullptr) {
         if (2 * (size_ + 1) > table_.size()) {
-          ++dropped_;
-          continue;
+          make_room();
+          if (2 * (size_ + 1) > table_.size()) {
+            ++dropped_;
+            continue;
+          }
         }
+        found = &insert_new(k);
       }
-      Voxel& v = find_or_insert(k);
+      Voxel& v = *found;
       const int step = l.step;
       int seen = bins_seen(v), low = min_z_step(v), span = span_bins(v);
       if (seen == 0) {
@@ -260,7 +305,7 @@ bool StaticScene::static_voxel(const Voxel& v) const {
 bool StaticScene::is_static(const Eigen::Vector3f& p) const {
   if (!ready()) return false;
   const std::uint64_t k = key_of(p.x(), p.y(), p.z());
-  if (k == kEmpty) return false;
+  if (k == kNoKey) return false;
   const Voxel* v = find(k);
   return v != nullptr && static_voxel(*v);
 }
@@ -268,7 +313,7 @@ bool StaticScene::is_static(const Eigen::Vector3f& p) const {
 template <typename Pred>
 bool StaticScene::in_or_next_to(const Eigen::Vector3f& p, Pred holds) const {
   const std::uint64_t k = key_of(p.x(), p.y(), p.z());
-  if (k == kEmpty) return false;
+  if (k == kNoKey) return false;
   const std::int64_t x = unpack(k, 0), y = unpack(k, 14), z = unpack(k, 28);
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
@@ -291,7 +336,7 @@ bool StaticScene::seen_repeatedly(const Eigen::Vector3f& p) const {
 
 int StaticScene::bins_seen_at(const Eigen::Vector3f& p) const {
   const std::uint64_t k = key_of(p.x(), p.y(), p.z());
-  if (k == kEmpty) return 0;
+  if (k == kNoKey) return 0;
   const Voxel* v = find(k);
   return v != nullptr ? bins_seen(*v) : 0;
 }
@@ -310,7 +355,7 @@ void StaticScene::forget(const Eigen::Vector3d& centre, double radius_m) {
       for (std::int64_t z = lo(centre.z()); z <= hi(centre.z()); ++z) {
         if (std::max({std::abs(x), std::abs(y), std::abs(z)}) > kAxisReach) continue;
         const std::uint64_t k = pack(x, y, z);
-        Voxel* v = find(k);
+        Voxel* v = find_or_move(k);  // in the table, as if room had been made all at once
         if (v == nullptr) continue;
         v->score = 0.0F;
         v->word = k;  // no bins seen, no height
@@ -318,39 +363,76 @@ void StaticScene::forget(const Eigen::Vector3d& centre, double radius_m) {
   ground_valid_ = false;
 }
 
+namespace {
+using GroundCell = std::pair<std::uint64_t, float>;  // xy cell key, lowest z
+
+// Keeps the lower z of cell g in a table at most a quarter full; count: cells held.
+void add_ground_cell(std::vector<GroundCell>& cells, std::size_t& count, std::uint64_t g, float z,
+                     std::uint64_t none) {
+  if (4 * (count + 1) > cells.size()) {  // twice the size, every cell again
+    std::vector<GroundCell> old(2 * cells.size(), {none, 0.0F});
+    std::swap(old, cells);
+    count = 0;
+    for (const auto& [h, w] : old)
+      if (h != none) add_ground_cell(cells, count, h, w, none);
+  }
+  const std::size_t mask = cells.size() - 1;
+  for (std::size_t s = mix(g) & mask;; s = (s + 1) & mask) {
+    GroundCell& cell = cells[s];
+    if (cell.first == none) {
+      cell = {g, z};
+      ++count;
+      return;
+    }
+    if (cell.first == g) {
+      cell.second = std::min(cell.second, z);
+      return;
+    }
+  }
+}
+}  // namespace
+
 void StaticScene::rebuild_ground() const {
-  ground_.clear();
+  // The lowest per cell, in a hashed table kept between rebuilds: once it has grown to the
+  // ground's size, a rebuild touches no new memory.
+  std::vector<GroundCell> cells = std::move(ground_cells_);
+  if (cells.empty()) cells.resize(16);
+  std::fill(cells.begin(), cells.end(), GroundCell{kNoKey, 0.0F});
+  std::size_t count = 0;
   const double inv = 1.0 / c_.ground_cell_m;
+  // The voxels' cells and heights a batch at a time, then into the table: the scan of the voxel
+  // table streams on without waiting for the cells' look-ups.
+  std::array<GroundCell, 256> batch;
+  std::size_t batched = 0;
+  const auto flush = [&] {
+    for (std::size_t i = 0; i < batched; ++i)
+      add_ground_cell(cells, count, batch[i].first, batch[i].second, kNoKey);
+    batched = 0;
+  };
   // The lowest surface seen again and again: far floor is sampled too sparsely to be static, but
   // it is seen in bin after bin.
-  for (const Voxel& v : table_) {
-    if (v.word == kEmpty || bins_seen(v) < kGroundBins) continue;
+  const auto ground_of = [&](const Voxel& v) {
     const std::uint64_t k = key(v);
     const double cx = (static_cast<double>(unpack(k, 0)) + 0.5) * c_.voxel_m;
     const double cy = (static_cast<double>(unpack(k, 14)) + 0.5) * c_.voxel_m;
     const double z = (static_cast<double>(unpack(k, 28)) + min_z_step(v) / 255.0) * c_.voxel_m;
-    const std::uint64_t g = pack(static_cast<std::int64_t>(std::floor(cx * inv)),
-                                 static_cast<std::int64_t>(std::floor(cy * inv)), 0);
-    ground_.push_back({g, static_cast<float>(z)});
+    batch[batched++] = {pack(static_cast<std::int64_t>(std::floor(cx * inv)),
+                             static_cast<std::int64_t>(std::floor(cy * inv)), 0),
+                        static_cast<float>(z)};
+    if (batched == batch.size()) flush();
+  };
+  for (std::size_t s = 0; s < table_.size(); ++s) {
+    const Voxel& v = table_[s];
+    if (v.word != kFree && bins_seen(v) >= kGroundBins) ground_of(v);
   }
-  // Lowest per cell, in a hashed table of cells at most half full.
-  std::size_t size = 16;
-  while (size < 2 * ground_.size()) size *= 2;
-  ground_cells_.assign(size, {kEmpty, 0.0F});
-  const std::size_t mask = size - 1;
-  for (const auto& [g, z] : ground_) {
-    for (std::size_t s = mix(g) & mask;; s = (s + 1) & mask) {
-      auto& cell = ground_cells_[s];
-      if (cell.first == kEmpty) {
-        cell = {g, z};
-        break;
-      }
-      if (cell.first == g) {
-        cell.second = std::min(cell.second, z);
-        break;
-      }
-    }
+  for (std::size_t s = old_next_; !old_.empty() && s < old_.size(); ++s) {
+    const Voxel& v = old_[s];
+    if (v.word != kFree && v.word != kNoKey && bins_seen(v) >= kGroundBins &&
+        !forgotten(v, old_newest_))
+      ground_of(v);
   }
+  flush();
+  ground_cells_ = std::move(cells);
   ground_bin_ = newest_;
   ground_valid_ = true;
 }
@@ -373,7 +455,7 @@ bool StaticScene::ground_below(double x, double y, double& z) const {
       const std::uint64_t g = pack(cx + i, cy + j, 0);
       for (std::size_t s = mix(g) & mask;; s = (s + 1) & mask) {
         const auto& cell = ground_cells_[s];
-        if (cell.first == kEmpty) break;
+        if (cell.first == kNoKey) break;
         if (cell.first != g) continue;
         if (!found || cell.second < z) z = cell.second;
         found = true;

@@ -163,6 +163,81 @@ TEST_CASE("voxels long forgotten make room: the table does not grow with a movin
   CHECK(scene.voxels_refused() == 0);
 }
 
+TEST_CASE("the scene answers the same however its points are split between learn calls") {
+  // Making room moves the voxels a slice per learn call: scenes fed the same points in calls of
+  // one scan and of a tenth of a scan grow, forget and move at other calls, and must agree.
+  StaticSceneConfig c;
+  c.memory_s = 1.0;  // voxels are forgotten, so making room drops some
+  c.ready_s = 0.0;
+  StaticScene whole(c), sliced(c);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector3f> probes;
+  std::size_t most = 0, fewer_after_most = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const TimeNs t = k * kScan;
+    const double s = 1e-9 * static_cast<double>(t);
+    std::vector<Point> pts;
+    // Ground passing by (new voxels all the time) and a wall that stays.
+    for (int i = 0; i < 400; ++i)
+      pts.push_back(at(10.0 + 4.0 * s + 8.0 * u(rng), -12.0 + 24.0 * u(rng), -1.5, t + i));
+    for (int i = 0; i < 100; ++i) pts.push_back(at(30.0, -3.0 + 6.0 * u(rng), 2.0 * u(rng), t + i));
+    if (k % 50 == 0) probes.emplace_back(pts.front().x, pts.front().y, pts.front().z);
+    whole.learn(pts);
+    for (std::size_t i = 0; i < pts.size(); i += 50)
+      sliced.learn(
+          std::span<const Point>(pts).subspan(i, std::min<std::size_t>(50, pts.size() - i)));
+    if (k % 100 == 0) {  // a track starting on the ground
+      whole.forget({12.0 + 4.0 * s, 0.0, -1.5}, 1.0);
+      sliced.forget({12.0 + 4.0 * s, 0.0, -1.5}, 1.0);
+    }
+    REQUIRE(whole.voxels() == sliced.voxels());
+    if (whole.voxels() < most) ++fewer_after_most;  // room was made: forgotten voxels dropped
+    most = std::max(most, whole.voxels());
+    if (k % 10 != 0) continue;
+    for (const Eigen::Vector3f& p : probes) {
+      REQUIRE(whole.bins_seen_at(p) == sliced.bins_seen_at(p));
+      REQUIRE(whole.is_static(p) == sliced.is_static(p));
+      REQUIRE(whole.seen_repeatedly(p) == sliced.seen_repeatedly(p));
+    }
+    double za = 0.0, zb = 0.0;
+    REQUIRE(whole.ground_below(14.0 + 4.0 * s, 0.0, za) ==
+            sliced.ground_below(14.0 + 4.0 * s, 0.0, zb));
+    REQUIRE(za == zb);
+  }
+  // The ground kept passing into new voxels, and the old ones were forgotten and made room.
+  CHECK(fewer_after_most > 0);
+  CHECK(most > 16384 / 2);                         // beyond the first table's half: it grew too
+  CHECK(whole.bins_seen_at(probes.front()) == 0);  // 15 s ago: forgotten
+  CHECK(whole.is_static({30.0F, 0.0F, 1.0F}));     // the wall stays
+  CHECK(whole.voxels_refused() == 0);
+}
+
+TEST_CASE("a voxel kept when room is made stays while the table is moved, forgotten or not") {
+  // As if the whole table were moved at once: what decides is the bin room was made in, not the
+  // bin in which a slice of the move reaches the voxel.
+  StaticSceneConfig c;  // memory 10 s, bins of 0.1 s: a voxel seen once is forgotten 461 bins on
+  StaticScene scene(c);
+  std::vector<Point> early;  // 50 voxels, spread over the table's slots
+  for (int i = 0; i < 50; ++i) early.push_back(at(5.1 + 0.25 * i, 0.1, 0.1, 0));
+  scene.learn(early);
+  // Bin 460: they are not forgotten yet, and 8,200 new voxels make room in the first table.
+  std::vector<Point> grid;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 82; ++j)
+      grid.push_back(at(20.0 + 0.25 * i + 0.1, -10.0 + 0.25 * j + 0.1, 0.1, 46'000'000'000));
+  scene.learn(grid);
+  // Later bins, one new voxel at a time: the move goes on slice by slice while they are
+  // forgotten.
+  for (int k = 1; k <= 20; ++k)
+    scene.learn(
+        std::vector<Point>{at(40.0 + 0.25 * k, 0.1, 5.1, 46'000'000'000 + k * 100'000'000)});
+  CHECK(scene.voxels() == 50 + 8200 + 20);
+  int kept = 0;
+  for (const Point& p : early) kept += scene.bins_seen_at({p.x, p.y, p.z}) == 1 ? 1 : 0;
+  CHECK(kept == 50);  // until room is made again
+}
+
 TEST_CASE(
     "a voxel revisited within its bin keeps its lowest point, and counts again after forget") {
   StaticSceneConfig c;

@@ -77,32 +77,44 @@ class StaticScene {
  private:
   // 16 bytes: a word with the voxel's key (14 bits per axis), its lowest point's height inside it
   // (8 bits), the bins it held points in (7 bits, saturating) and the bins from the first to the
-  // newest of them (7 bits, saturating); the occupancy count and the newest bin.
+  // newest of them (7 bits, saturating); the occupancy count and the newest bin. All zero: a free
+  // slot (no key is 0).
   struct Voxel {
-    std::uint64_t word = kEmpty;
+    std::uint64_t word = 0;
     float score = 0.0F;          // bins occupied, forgetting since last_bin not yet applied
     std::uint32_t last_bin = 0;  // newest bin in which it held a point
   };
+  // Open addressing, at most half full; its size a power of two.
+  using Table = std::vector<Voxel>;
   static constexpr std::uint64_t kKeyMask = (std::uint64_t{1} << 42) - 1;
-  static constexpr std::uint64_t kEmpty = kKeyMask;  // no axis index reaches the all-ones key
+  static constexpr std::uint64_t kFree = 0;
+  // No axis index reaches the all-ones key: a point beyond the keys' reach, and in a table being
+  // moved, a slot whose voxel has moved to the new table.
+  static constexpr std::uint64_t kNoKey = kKeyMask;
   static std::uint64_t key(const Voxel& v) { return v.word & kKeyMask; }
   static int min_z_step(const Voxel& v) { return static_cast<int>((v.word >> 42) & 0xFF); }
   static int bins_seen(const Voxel& v) { return static_cast<int>((v.word >> 50) & 0x7F); }
   static int span_bins(const Voxel& v) { return static_cast<int>(v.word >> 57); }
 
-  // kEmpty for a point beyond the keys' reach (8,190 voxels from the sensor per axis).
+  // kNoKey for a point beyond the keys' reach (8,190 voxels from the sensor per axis).
   std::uint64_t key_of(float x, float y, float z) const;
   // The same from the voxel's indices (floor of coordinate / voxel_m) as doubles.
   static std::uint64_t key_of_cell(double fx, double fy, double fz);
+  template <typename T>  // Table or const Table
+  static auto probe(T& t, std::uint64_t key) -> decltype(&t[0]);
+  // The voxel of key, in the table or (while one is moved) still in the old one; nullptr: none.
   const Voxel* find(std::uint64_t key) const;
-  Voxel* find(std::uint64_t key);
-  Voxel& find_or_insert(std::uint64_t key);
+  // The same for writing: a voxel still in the old table moves to the new one first.
+  Voxel* find_or_move(std::uint64_t key);
+  Voxel& insert_new(std::uint64_t key);
+  Voxel& place(const Voxel& v);  // into the table, not counted (it was counted when it moved)
   bool static_voxel(const Voxel& v) const;
-  bool forgotten(const Voxel& v) const;
+  bool forgotten(const Voxel& v, std::uint32_t newest) const;
   double decay(std::uint32_t bins) const;
   std::uint32_t bin_of(TimeNs t);
   void make_room();
-  void insert_moved(const Voxel& v);
+  void prepare_room();
+  void move_some(std::size_t slots);
   void rebuild_ground() const;
   template <typename Pred>
   bool in_or_next_to(const Eigen::Vector3f& p, Pred holds) const;
@@ -119,13 +131,22 @@ class StaticScene {
   bool cached_bin_valid_ = false;
   std::uint32_t cached_bin_ = 0;
   TimeNs cached_bin_start_ = 0;
-  std::vector<Voxel> table_;  // open addressing, at most half full
-  std::vector<Voxel> spare_;  // the same size: voxels long forgotten are dropped into it
-  std::size_t size_ = 0;
+  // Making room moves the voxels not yet forgotten into a new table a slice per learn() call, so
+  // that no call pays for the whole table: until the old table is empty, a voxel is looked up in
+  // both, and the old table's voxels count as forgotten or not as of the bin room was made in.
+  Table table_;
+  Table old_;                     // being moved; empty: none
+  std::size_t old_next_ = 0;      // its next slot to move
+  std::uint32_t old_newest_ = 0;  // newest_ when room was made
+  std::size_t size_ = 0;          // voxels kept, those still in the old table included
+  // The table making room will likely ask for (grown as the last time), cleared a slice per
+  // learn() call ahead of it: making room then finds its memory in place.
+  Table next_;
+  std::size_t growth_ = 4;  // the last time room was made: new size / old size
+  std::size_t size_at_prepare_ = 0;
   std::uint64_t dropped_ = 0;  // new voxels refused at the size bound
   // Ground: xy cell -> lowest static z, rebuilt when asked a bin or more after the last build;
-  // the voxels' heights by cell, then the lowest per cell in a hashed table (kEmpty: none).
-  mutable std::vector<std::pair<std::uint64_t, float>> ground_;
+  // a hashed table of cells (kNoKey: none), at most a quarter full.
   mutable std::vector<std::pair<std::uint64_t, float>> ground_cells_;
   mutable std::uint32_t ground_bin_ = 0;
   mutable bool ground_valid_ = false;
