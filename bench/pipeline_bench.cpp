@@ -311,6 +311,7 @@ PipelinePhaseResult run_phase(EmulatorChild& emulator, double seconds, double ra
   TrackDropper dropper;
   pipeline::PipelineConfig pc;
   pc.tracker = config::tracker_config(defaults);
+  pc.tracker.scene.clear_ahead = true;  // as live
   pc.scan = defaults.scan;
   pc.ring_blocks = defaults.ring_blocks;
   pc.wait_when_full = false;  // as live: a full ring drops

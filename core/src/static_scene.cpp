@@ -168,7 +168,7 @@ void StaticScene::prepare_room() {
   // table is ready when the old one is half full (the first touch of memory is costly).
   const std::size_t added = size_ - std::min(size_, size_at_prepare_);
   size_at_prepare_ = size_;
-  if (!old_.empty() || 4 * size_ < table_.size()) return;
+  if (!c_.clear_ahead || !old_.empty() || 4 * size_ < table_.size()) return;
   const std::size_t want = std::min(kMaxCapacity, growth_ * table_.size());
   if (next_.capacity() != want) {
     next_ = Table();
@@ -177,7 +177,7 @@ void StaticScene::prepare_room() {
   const std::size_t left = want - next_.size();
   const std::size_t room = table_.size() / 2 - std::min(table_.size() / 2, size_);
   const std::size_t slice =
-      std::max<std::size_t>(4096, 2 * left * added / std::max<std::size_t>(1, room));
+      std::max<std::size_t>(1024, 2 * left * added / std::max<std::size_t>(1, room));
   next_.resize(std::min(want, next_.size() + slice));
 }
 

@@ -98,6 +98,7 @@ int run(const config::ConfigArgs& args) {
 
   pipeline::PipelineConfig pc;
   pc.tracker = config::tracker_config(cfg);
+  pc.tracker.scene.clear_ahead = true;  // live: making room in the scene stalls no state
   pc.scan = cfg.scan;
   pc.ring_blocks = cfg.ring_blocks;
   pc.wait_when_full = false;  // live: a full ring drops and counts, never blocks the socket

@@ -165,11 +165,14 @@ TEST_CASE("voxels long forgotten make room: the table does not grow with a movin
 
 TEST_CASE("the scene answers the same however its points are split between learn calls") {
   // Making room moves the voxels a slice per learn call: scenes fed the same points in calls of
-  // one scan and of a tenth of a scan grow, forget and move at other calls, and must agree.
+  // one scan and of a tenth of a scan (clearing the next table ahead) grow, forget and move at
+  // other calls, and must agree.
   StaticSceneConfig c;
   c.memory_s = 1.0;  // voxels are forgotten, so making room drops some
   c.ready_s = 0.0;
-  StaticScene whole(c), sliced(c);
+  StaticSceneConfig ahead = c;
+  ahead.clear_ahead = true;  // and one clears its next table ahead
+  StaticScene whole(c), sliced(ahead);
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Eigen::Vector3f> probes;

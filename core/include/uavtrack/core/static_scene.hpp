@@ -30,6 +30,10 @@ struct StaticSceneConfig {
   double ready_s = 0.5;          // the model answers only after learning this long
   double ground_cell_m = 1.0;    // ground height: the lowest surface seen, in cells this size
   double ground_search_m = 1.5;  // ... within this horizontal distance
+  // Clear the table that making room will need ahead of it, a slice per learn() call, so that no
+  // call pays for touching its memory at once (live: every state on time). Memory is touched that
+  // may not be needed; the answers do not depend on it. Not a configuration key.
+  bool clear_ahead = false;
 };
 ConfigErrors validate(const StaticSceneConfig& c, const std::string& prefix = "scene");
 
