@@ -395,20 +395,10 @@ void add_ground_cell(std::vector<GroundCell>& cells, std::size_t& count, std::ui
 void StaticScene::rebuild_ground() const {
   // The lowest per cell, in a hashed table kept between rebuilds: once it has grown to the
   // ground's size, a rebuild touches no new memory.
-  std::vector<GroundCell> cells = std::move(ground_cells_);
-  if (cells.empty()) cells.resize(16);
-  std::fill(cells.begin(), cells.end(), GroundCell{kNoKey, 0.0F});
+  if (ground_cells_.empty()) ground_cells_.resize(16);
+  std::fill(ground_cells_.begin(), ground_cells_.end(), GroundCell{kNoKey, 0.0F});
   std::size_t count = 0;
   const double inv = 1.0 / c_.ground_cell_m;
-  // The voxels' cells and heights a batch at a time, then into the table: the scan of the voxel
-  // table streams on without waiting for the cells' look-ups.
-  std::array<GroundCell, 256> batch;
-  std::size_t batched = 0;
-  const auto flush = [&] {
-    for (std::size_t i = 0; i < batched; ++i)
-      add_ground_cell(cells, count, batch[i].first, batch[i].second, kNoKey);
-    batched = 0;
-  };
   // The lowest surface seen again and again: far floor is sampled too sparsely to be static, but
   // it is seen in bin after bin.
   const auto ground_of = [&](const Voxel& v) {
@@ -416,10 +406,10 @@ void StaticScene::rebuild_ground() const {
     const double cx = (static_cast<double>(unpack(k, 0)) + 0.5) * c_.voxel_m;
     const double cy = (static_cast<double>(unpack(k, 14)) + 0.5) * c_.voxel_m;
     const double z = (static_cast<double>(unpack(k, 28)) + min_z_step(v) / 255.0) * c_.voxel_m;
-    batch[batched++] = {pack(static_cast<std::int64_t>(std::floor(cx * inv)),
-                             static_cast<std::int64_t>(std::floor(cy * inv)), 0),
-                        static_cast<float>(z)};
-    if (batched == batch.size()) flush();
+    add_ground_cell(ground_cells_, count,
+                    pack(static_cast<std::int64_t>(std::floor(cx * inv)),
+                         static_cast<std::int64_t>(std::floor(cy * inv)), 0),
+                    static_cast<float>(z), kNoKey);
   };
   for (std::size_t s = 0; s < table_.size(); ++s) {
     const Voxel& v = table_[s];
@@ -431,8 +421,6 @@ void StaticScene::rebuild_ground() const {
         !forgotten(v, old_newest_))
       ground_of(v);
   }
-  flush();
-  ground_cells_ = std::move(cells);
   ground_bin_ = newest_;
   ground_valid_ = true;
 }
