@@ -6,6 +6,7 @@
 
 #include "voxel_index.hpp"
 #include "voxel_key.hpp"
+#include "voxel_neighbours.hpp"
 
 namespace uavtrack::detect {
 
@@ -74,6 +75,7 @@ struct BuiltinDetector::Scratch {
   std::vector<std::uint8_t> own_group;        // per group: part of the object being judged
   std::vector<std::uint32_t> voxel_of_point;  // per point of the image
   std::vector<std::uint32_t> group_of_voxel;  // per voxel: its group (the smallest voxel index)
+  std::vector<KeyedVoxel> by_key;             // the voxels, sorted by key to find neighbours
   std::vector<Cell> lo, hi;                   // per group (at its index): extent in cells
   VoxelIndex ground_of_cell;                  // horizontal cell -> index into ground_z
   std::vector<float> ground_z;                // lowest structure point per horizontal cell
@@ -437,16 +439,11 @@ void BuiltinDetector::group_voxels(const RangeImage& image) {
   const auto n = static_cast<std::uint32_t>(s.cells.size());
   s.group_of_voxel.resize(n);
   for (std::uint32_t v = 0; v < n; ++v) s.group_of_voxel[v] = v;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    const Cell& c = s.cells[v];
-    // Half of the 26 neighbours suffice: each pair is seen from one side.
-    for (int dx = 0; dx <= 1; ++dx)
-      for (int dy = dx == 0 ? 0 : -1; dy <= 1; ++dy)
-        for (int dz = (dx == 0 && dy == 0) ? 1 : -1; dz <= 1; ++dz) {
-          const std::uint32_t w = s.voxel_of_key.find(pack(c[0] + dx, c[1] + dy, c[2] + dz));
-          if (w != VoxelIndex::kNone) s.join(v, w);
-        }
-  }
+  // Whatever the order of the joins, a group's root is its smallest voxel index.
+  s.by_key.resize(n);
+  for (std::uint32_t v = 0; v < n; ++v)
+    s.by_key[v] = {pack(s.cells[v][0], s.cells[v][1], s.cells[v][2]), v};
+  for_each_neighbour_pair(s.by_key, [&s](std::uint32_t a, std::uint32_t b) { s.join(a, b); });
   for (std::uint32_t v = 0; v < n; ++v) s.group_of_voxel[v] = s.find(v);  // every voxel: its root
   // Each group's extent in voxels (kept at the group's index).
   s.lo.assign(s.cells.begin(), s.cells.end());

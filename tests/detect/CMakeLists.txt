@@ -10,6 +10,8 @@ uavtrack_add_test(detect_sparse_track test_sparse_track.cpp LIBS uavtrack_detect
 uavtrack_add_test(detect_builtin_detector test_builtin_detector.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_voxel_index test_voxel_index.cpp LIBS uavtrack_detect)
 target_include_directories(detect_voxel_index PRIVATE ${PROJECT_SOURCE_DIR}/detect/src)
+uavtrack_add_test(detect_voxel_neighbours test_voxel_neighbours.cpp LIBS uavtrack_detect)
+target_include_directories(detect_voxel_neighbours PRIVATE ${PROJECT_SOURCE_DIR}/detect/src)
 uavtrack_add_test(detect_auto_init_pipeline test_auto_init_pipeline.cpp
                   LIBS uavtrack_pipeline uavtrack_synthetic_capture)
 uavtrack_add_test(detect_config test_detect_config.cpp LIBS uavtrack_config uavtrack_pipeline)
