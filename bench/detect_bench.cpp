@@ -78,21 +78,28 @@ void add_detect_bench(CLI::App& bench) {
       std::fprintf(stderr, "uavtrack-bench detect: %s\n", r.error.c_str());
       throw CLI::RuntimeError(2);
     }
-    char json[384];
+    char json[512];
     std::snprintf(json, sizeof json,
                   "{\"runs\": %d, \"points_per_image\": %d, \"mean_ms\": %.3f, \"max_ms\": %.3f, "
+                  "\"own_scene_mean_ms\": %.3f, \"own_scene_max_ms\": %.3f, "
                   "\"image_mean_ms\": %.3f, \"pixels_mean_ms\": %.3f, \"sparse_points\": %d, "
                   "\"sparse_worst_ms\": %.3f, "
                   "\"sparse_worst_side_m\": %.0f}",
                   r.timing.runs, r.timing.points_per_image, r.timing.mean_ms, r.timing.max_ms,
-                  r.timing.image_mean_ms, r.timing.pixels_mean_ms, r.sparse_points,
-                  r.sparse_worst_ms, r.sparse_worst_side_m);
+                  r.timing.own_scene_mean_ms, r.timing.own_scene_max_ms, r.timing.image_mean_ms,
+                  r.timing.pixels_mean_ms, r.sparse_points, r.sparse_worst_ms,
+                  r.sparse_worst_side_m);
     if (!bench::report_json("detect", a->json, json)) return;
     std::printf(
-        "%d detection runs on %d points each: %.2f ms mean, %.2f ms max (range image "
-        "alone %.2f ms; with its pixels, as an image detector reads it, %.2f ms)\n",
+        "%d detection runs on %d points each, as the pipeline runs them (the tracker's static "
+        "scene): %.2f ms mean, %.2f ms max (range image alone %.2f ms; with its pixels, as an "
+        "image detector reads it, %.2f ms)\n",
         r.timing.runs, r.timing.points_per_image, r.timing.mean_ms, r.timing.max_ms,
         r.timing.image_mean_ms, r.timing.pixels_mean_ms);
+    std::printf(
+        "the same runs teaching the detector's own static scene, as `uavtrack detect` runs them: "
+        "%.2f ms mean, %.2f ms max\n",
+        r.timing.own_scene_mean_ms, r.timing.own_scene_max_ms);
     std::printf(
         "sparse-track search at its bound (%d remembered points; slowest in a %.0f m cube): "
         "%.2f ms, within a detection run that finds no cluster\n",

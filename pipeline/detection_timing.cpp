@@ -5,37 +5,57 @@
 
 #include "capture_scans.hpp"
 #include "detection_stage.hpp"
+#include "uavtrack/core/static_scene.hpp"
 
 namespace uavtrack::pipeline {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
 
 DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>& scans,
                                     const std::vector<core::TimeNs>& times, int runs) {
   DetectionTiming r;
   DetectionStageConfig dc;
   dc.every_scans = 1;  // time every image; detection runs normally come every 10 scans
+  // As in the pipeline: the detector reads the tracker's static scene, which the tracker thread
+  // teaches every scan; here it learns outside the timed run.
   DetectionStage stage(dc);
-  using clock = std::chrono::steady_clock;
-  double total = 0.0, image_total = 0.0, pixels_total = 0.0;
+  core::StaticScene scene(core::StaticSceneConfig{});
+  stage.use_static_scene(&scene);
+  // As `uavtrack detect` runs it: the detector teaches a scene of its own within the run.
+  DetectionStage own(dc);
+  double total = 0.0, own_total = 0.0, image_total = 0.0, pixels_total = 0.0;
   for (std::size_t i = 0; i < scans.size() && i < times.size() && r.runs < runs; ++i) {
     const core::ScanView view{times[i], scans[i]};
     const bool warm = i >= static_cast<std::size_t>(dc.integrate_scans);
-    const auto t0 = clock::now();
+    scene.learn(view.points);
+    auto t0 = Clock::now();
     stage.on_scan(view, true);
-    const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    const double ms = ms_since(t0);
+    t0 = Clock::now();
+    own.on_scan(view, true);
+    const double own_ms = ms_since(t0);
     if (!warm) continue;
-    const auto t1 = clock::now();
+    t0 = Clock::now();
     const detect::RangeImage img = stage.image(times[i], stage.run_content());
-    const auto t2 = clock::now();
+    image_total += ms_since(t0);
+    t0 = Clock::now();
     stage.image(times[i], detect::RangeImageContent::pixels);
-    image_total += std::chrono::duration<double, std::milli>(t2 - t1).count();
-    pixels_total += std::chrono::duration<double, std::milli>(clock::now() - t2).count();
+    pixels_total += ms_since(t0);
     r.points_per_image = static_cast<int>(img.points().size());
     total += ms;
+    own_total += own_ms;
     r.max_ms = std::max(r.max_ms, ms);
+    r.own_scene_max_ms = std::max(r.own_scene_max_ms, own_ms);
     ++r.runs;
   }
   if (r.runs > 0) {
     r.mean_ms = total / r.runs;
+    r.own_scene_mean_ms = own_total / r.runs;
     r.image_mean_ms = image_total / r.runs;
     r.pixels_mean_ms = pixels_total / r.runs;
   }

@@ -9,11 +9,16 @@
 
 namespace uavtrack::pipeline {
 
+// A run as the pipeline makes it: the detector reads the tracker's static scene, taught on the
+// tracker thread (outside the run). The own-scene figures: the detector teaches a scene of its own
+// within each run, as `uavtrack detect` makes it.
 struct DetectionTiming {
   int runs = 0;
   int points_per_image = 0;
   double mean_ms = 0.0;
   double max_ms = 0.0;
+  double own_scene_mean_ms = 0.0;
+  double own_scene_max_ms = 0.0;
   double image_mean_ms = 0.0;   // of which the range image, as the run builds it
   double pixels_mean_ms = 0.0;  // the range image with its pixels (what an image detector reads)
 };

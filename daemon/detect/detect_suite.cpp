@@ -233,11 +233,11 @@ std::string figures_markdown(const std::vector<TrackFigures>& tracks, double ben
   }
   out += "\n" + figures_text(tracks).substr(figures_text(tracks).rfind("UAV tracks"));
   if (bench_ms_mean > 0.0) {
-    char b[160];
+    char b[200];
     std::snprintf(
         b, sizeof b,
-        "\nOne detection run (range image of 30 scans + built-in detector): %.1f ms mean, "
-        "%.1f ms max (`uavtrack-bench detect`).\n",
+        "\nOne detection run (range image of 30 scans + built-in detector, as the pipeline "
+        "runs it): %.1f ms mean, %.1f ms max (`uavtrack-bench detect`).\n",
         bench_ms_mean, bench_ms_max);
     out += b;
   }
