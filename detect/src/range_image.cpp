@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <boost/sort/spreadsort/integer_sort.hpp>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -204,7 +203,7 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
   // pixel. The cells are spread over megabytes and the points jump between them, so each one is
   // fetched a few points ahead.
   img.points_.reserve(points.size());
-  ws.entries.clear();
+  ws.pixel_of_point.clear();
   constexpr std::size_t kAhead = 8;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (img.has_pixels_ && i + kAhead < points.size()) {
@@ -221,7 +220,7 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
       continue;
     }
     const core::Point& p = points[i];
-    ws.entries.push_back(static_cast<std::uint64_t>(code) << 32 | img.points_.size());
+    ws.pixel_of_point.push_back(static_cast<std::uint32_t>(code));
     img.points_.push_back(p);
     if (!img.has_pixels_) continue;
     Cell& cell = cells[static_cast<std::size_t>(code)];
@@ -232,13 +231,8 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
   }
 
   // The points by pixel, each pixel's in input order (the keys are unique: pixel, then index).
-  boost::sort::spreadsort::integer_sort(ws.entries.begin(), ws.entries.end());
-  img.pixel_of_entry_.resize(ws.entries.size());
-  img.order_.resize(ws.entries.size());
-  for (std::size_t k = 0; k < ws.entries.size(); ++k) {
-    img.pixel_of_entry_[k] = static_cast<std::uint32_t>(ws.entries[k] >> 32);
-    img.order_[k] = static_cast<std::uint32_t>(ws.entries[k]);
-  }
+  stable_pixel_sort(ws.pixel_of_point, static_cast<std::uint32_t>(npix), img.order_,
+                    img.pixel_of_entry_, ws.pixel_sort);
   if (!img.has_pixels_) return img;
 
   // (0,0,0) points: a fired direction without a return. Their direction is interpolated from the

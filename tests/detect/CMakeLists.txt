@@ -1,6 +1,7 @@
 # Tests of detect/: range images, detectors, box to 3D.
 include(yolo_tests.cmake)
 uavtrack_add_test(detect_range_image test_range_image.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_stable_pixel_sort test_stable_pixel_sort.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_speck_removal test_speck_removal.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_nearest_fill test_nearest_fill.cpp LIBS uavtrack_detect)
 uavtrack_add_test(detect_polynomial_atan2 test_polynomial_atan2.cpp LIBS uavtrack_detect)

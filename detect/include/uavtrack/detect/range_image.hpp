@@ -13,6 +13,7 @@
 #include "uavtrack/core/point.hpp"
 #include "uavtrack/detect/box.hpp"
 #include "uavtrack/detect/nearest_fill.hpp"
+#include "uavtrack/detect/stable_pixel_sort.hpp"
 
 namespace uavtrack::detect {
 
@@ -106,8 +107,9 @@ struct RangeImageWorkspace {
     std::uint32_t count = 0;  // returns within max_range_m
   };
   std::vector<Cell> cells;
-  std::vector<int> pixel;              // per input point: its pixel, -1 for none
-  std::vector<std::uint64_t> entries;  // pixel << 32 | index into the image's points, to sort
+  std::vector<int> pixel;                     // per input point: its pixel, -1 for none
+  std::vector<std::uint32_t> pixel_of_point;  // per point of the image: its pixel, to sort by
+  StablePixelSortWorkspace pixel_sort;
   std::vector<int> speck_labels;
   cv::Mat unscanned, dark, components, stats, centroids, specks;
   NearestFillWorkspace fill;
