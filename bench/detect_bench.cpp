@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 
+#include "detection_stage.hpp"
 #include "json_report.hpp"
 #include "synthetic_stream.hpp"
 #include "uavtrack/detect/builtin_detector.hpp"
@@ -46,7 +47,10 @@ DetectBenchResult bench_detect(const std::string& capture, int runs) {
     synthetic::SyntheticStream s(sc, synthetic::circle(Eigen::Vector3d(12, 0, 0.5), 3.0, 3.0));
     std::vector<std::vector<core::Point>> scans;
     std::vector<core::TimeNs> times;
-    for (int i = 0; i < 600; ++i) {
+    const pipeline::DetectionStageConfig dc;
+    const int n = dc.integrate_scans + runs * dc.every_scans;
+    scans.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
       const auto pts = s.next_scan();
       scans.emplace_back(pts.begin(), pts.end());
       times.push_back(s.scan_time_ns());
@@ -92,8 +96,8 @@ void add_detect_bench(CLI::App& bench) {
     if (!bench::report_json("detect", a->json, json)) return;
     std::printf(
         "%d detection runs on %d points each, as the pipeline runs them (the tracker's static "
-        "scene): %.2f ms mean, %.2f ms max (range image alone %.2f ms; with its pixels, as an "
-        "image detector reads it, %.2f ms)\n",
+        "scene): %.2f ms mean, %.2f ms max (the range image built alone, every point projected, "
+        "%.2f ms; with its pixels, as an image detector reads it, %.2f ms)\n",
         r.timing.runs, r.timing.points_per_image, r.timing.mean_ms, r.timing.max_ms,
         r.timing.image_mean_ms, r.timing.pixels_mean_ms);
     std::printf(

@@ -33,12 +33,13 @@ std::optional<detect::Detection> DetectionStage::on_scan(const core::ScanView& s
 }
 
 bool DetectionStage::keep(const core::ScanView& scan, bool run) {
-  std::vector<core::Point> buf;
+  KeptScan buf;
   if (!spare_.empty()) {
     buf = std::move(spare_.back());
     spare_.pop_back();
   }
-  buf.assign(scan.points.begin(), scan.points.end());
+  buf.points.assign(scan.points.begin(), scan.points.end());
+  buf.pixels.clear();
   scans_.push_back(std::move(buf));
   // A deque keeps its elements in place when it grows at the back: held, the scans a run reads
   // stay where they are, and the oldest are dropped once the hold ends.
@@ -50,7 +51,7 @@ bool DetectionStage::keep(const core::ScanView& scan, bool run) {
   if (!run || scans_seen_ % static_cast<std::uint64_t>(c_.every_scans) != 0) return false;
   // What the run reads, fixed now: the deque's own structure changes as scans are kept.
   run_scans_.clear();
-  for (const auto& s : scans_) run_scans_.emplace_back(s);
+  for (KeptScan& s : scans_) run_scans_.push_back(&s);
   return true;
 }
 
@@ -68,21 +69,27 @@ detect::RangeImageContent DetectionStage::run_content() const {
   return c_.build_pixels ? detect::RangeImageContent::pixels : detector_->reads();
 }
 
-detect::RangeImage DetectionStage::image(core::TimeNs t_ns,
-                                         detect::RangeImageContent content) const {
-  std::vector<std::span<const core::Point>> scans(scans_.begin(), scans_.end());
+detect::RangeImage DetectionStage::image(core::TimeNs t_ns, detect::RangeImageContent content) {
+  std::vector<KeptScan*> scans;
+  for (KeptScan& s : scans_) scans.push_back(&s);
   return image_of(scans, t_ns, content);
 }
 
-detect::RangeImage DetectionStage::image_of(std::span<const std::span<const core::Point>> scans,
-                                            core::TimeNs t_ns,
-                                            detect::RangeImageContent content) const {
+detect::RangeImage DetectionStage::image_of(std::span<KeptScan* const> scans, core::TimeNs t_ns,
+                                            detect::RangeImageContent content) {
   std::size_t n = 0;
-  for (const auto& s : scans) n += s.size();
+  for (const KeptScan* s : scans) n += s->points.size();
   all_.clear();
   all_.reserve(n);
-  for (const auto& s : scans) all_.insert(all_.end(), s.begin(), s.end());
-  return detect::build_range_image(all_, c_.image, t_ns, workspace_, content);
+  all_pixels_.clear();
+  all_pixels_.reserve(n);
+  for (KeptScan* s : scans) {
+    if (s->pixels.size() != s->points.size())
+      detect::project_points(s->points, c_.image, s->pixels);
+    all_.insert(all_.end(), s->points.begin(), s->points.end());
+    all_pixels_.insert(all_pixels_.end(), s->pixels.begin(), s->pixels.end());
+  }
+  return detect::build_range_image(all_, all_pixels_, c_.image, t_ns, workspace_, content);
 }
 
 }  // namespace uavtrack::pipeline

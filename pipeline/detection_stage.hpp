@@ -60,9 +60,10 @@ class DetectionStage {
   // run on another thread while `hold` says so: it then recycles no buffer that detect() reads.
   std::optional<detect::Detection> detect(core::TimeNs t_ns);
   void hold(bool on);
-  // Builds the range image of the scans kept (for the detect command and the benchmark).
-  detect::RangeImage image(core::TimeNs t_ns, detect::RangeImageContent content =
-                                                  detect::RangeImageContent::pixels) const;
+  // Builds the range image of the scans kept (for the detect command and the benchmark; not while
+  // a run is in flight).
+  detect::RangeImage image(core::TimeNs t_ns,
+                           detect::RangeImageContent content = detect::RangeImageContent::pixels);
   // What a run builds: the pixels when the detector reads them or build_pixels asks for them.
   detect::RangeImageContent run_content() const;
   const detect::RangeImage* last_image() const { return last_image_ ? &*last_image_ : nullptr; }
@@ -73,20 +74,28 @@ class DetectionStage {
   const DetectionStageConfig& config() const { return c_; }
 
  private:
-  detect::RangeImage image_of(std::span<const std::span<const core::Point>> scans,
-                              core::TimeNs t_ns, detect::RangeImageContent content) const;
+  // A scan kept, and the pixel of each of its points once a run has projected it: a scan lies in
+  // integrate_scans / every_scans images, and is projected for the first of them only.
+  struct KeptScan {
+    std::vector<core::Point> points;
+    std::vector<int> pixels;  // empty until projected
+  };
+  detect::RangeImage image_of(std::span<KeptScan* const> scans, core::TimeNs t_ns,
+                              detect::RangeImageContent content);
 
   DetectionStageConfig c_;
   std::unique_ptr<detect::Detector> detector_;
-  std::deque<std::vector<core::Point>> scans_;
-  std::vector<std::vector<core::Point>> spare_;  // recycled scan buffers
+  std::deque<KeptScan> scans_;
+  std::vector<KeptScan> spare_;  // recycled scan buffers
   std::uint64_t scans_seen_ = 0;
   bool hold_ = false;
-  std::vector<std::span<const core::Point>> run_scans_;  // the scans of the run due
+  // The scans of the run due; a deque's elements stay in place as it grows at the back.
+  std::vector<KeptScan*> run_scans_;
   std::optional<detect::RangeImage> last_image_;
-  // Reused by image(): the concatenated scans and the range image's scratch buffers.
-  mutable std::vector<core::Point> all_;
-  mutable detect::RangeImageWorkspace workspace_;
+  // Reused by the builds: the concatenated scans and pixels, the range image's scratch buffers.
+  std::vector<core::Point> all_;
+  std::vector<int> all_pixels_;
+  detect::RangeImageWorkspace workspace_;
   DetectionCounters counters_;
 };
 

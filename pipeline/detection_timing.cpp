@@ -19,8 +19,9 @@ double ms_since(Clock::time_point t0) {
 DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>& scans,
                                     const std::vector<core::TimeNs>& times, int runs) {
   DetectionTiming r;
-  DetectionStageConfig dc;
-  dc.every_scans = 1;  // time every image; detection runs normally come every 10 scans
+  // Runs every every_scans scans, as in the pipeline: a run projects the scans that came since the
+  // last one, and reuses the pixels of the others.
+  const DetectionStageConfig dc;
   // As in the pipeline: the detector reads the tracker's static scene, which the tracker thread
   // teaches every scan; here it learns outside the timed run.
   DetectionStage stage(dc);
@@ -28,23 +29,32 @@ DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>&
   stage.use_static_scene(&scene);
   // As `uavtrack detect` runs it: the detector teaches a scene of its own within the run.
   DetectionStage own(dc);
+  std::vector<core::Point> window;
+  detect::RangeImageWorkspace workspace;
   double total = 0.0, own_total = 0.0, image_total = 0.0, pixels_total = 0.0;
   for (std::size_t i = 0; i < scans.size() && i < times.size() && r.runs < runs; ++i) {
     const core::ScanView view{times[i], scans[i]};
     const bool warm = i >= static_cast<std::size_t>(dc.integrate_scans);
     scene.learn(view.points);
+    const std::uint64_t before = stage.counters().runs;
     auto t0 = Clock::now();
     stage.on_scan(view, true);
     const double ms = ms_since(t0);
     t0 = Clock::now();
     own.on_scan(view, true);
     const double own_ms = ms_since(t0);
-    if (!warm) continue;
+    if (!warm || stage.counters().runs == before) continue;
+    // The same window's image built alone, every point projected (no pixels of earlier runs).
+    window.clear();
+    for (std::size_t k = i + 1 - static_cast<std::size_t>(dc.integrate_scans); k <= i; ++k)
+      window.insert(window.end(), scans[k].begin(), scans[k].end());
     t0 = Clock::now();
-    const detect::RangeImage img = stage.image(times[i], stage.run_content());
+    const detect::RangeImage img =
+        detect::build_range_image(window, dc.image, times[i], workspace, stage.run_content());
     image_total += ms_since(t0);
     t0 = Clock::now();
-    stage.image(times[i], detect::RangeImageContent::pixels);
+    detect::build_range_image(window, dc.image, times[i], workspace,
+                              detect::RangeImageContent::pixels);
     pixels_total += ms_since(t0);
     r.points_per_image = static_cast<int>(img.points().size());
     total += ms;
@@ -65,8 +75,10 @@ DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>&
 DetectionTiming time_detection_on_recording(const std::string& path, int runs, std::string& error) {
   std::vector<std::vector<core::Point>> scans;
   std::vector<core::TimeNs> times;
+  const DetectionStageConfig dc;
+  const auto wanted = static_cast<std::size_t>(dc.integrate_scans + runs * dc.every_scans);
   error = for_each_scan(path, core::ScanAssemblerConfig{}, [&](const core::ScanView& v) {
-    if (scans.size() < 3000) {
+    if (scans.size() < wanted) {
       scans.emplace_back(v.points.begin(), v.points.end());
       times.push_back(v.t_ns);
     }

@@ -19,16 +19,19 @@ struct DetectionTiming {
   double max_ms = 0.0;
   double own_scene_mean_ms = 0.0;
   double own_scene_max_ms = 0.0;
-  double image_mean_ms = 0.0;   // of which the range image, as the run builds it
-  double pixels_mean_ms = 0.0;  // the range image with its pixels (what an image detector reads)
+  // The range image of a run's scans built alone, every point projected (a run projects only the
+  // scans no earlier run has), and the same with its pixels (what an image detector reads).
+  double image_mean_ms = 0.0;
+  double pixels_mean_ms = 0.0;
 };
 
 // Runs the default detection stage on every scan (scans[i] at times[i]) and times up to `runs`
-// runs, from the first scan with a whole window of scans behind it.
+// runs (one every DetectionStageConfig::every_scans scans), from the first scan with a whole window
+// of scans behind it: runs need integrate_scans + runs * every_scans scans.
 DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>& scans,
                                     const std::vector<core::TimeNs>& times, int runs);
 
-// The same over the first 3,000 scans of a recording; error set when it cannot be read.
+// The same over the first scans of a recording; error set when it cannot be read.
 DetectionTiming time_detection_on_recording(const std::string& path, int runs, std::string& error);
 
 }  // namespace uavtrack::pipeline

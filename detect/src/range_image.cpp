@@ -165,9 +165,42 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
   return build_range_image(points, config, t_ns, workspace, RangeImageContent::pixels);
 }
 
+namespace {
+double range2(const core::Point& p) {
+  return static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y +
+         static_cast<double>(p.z) * p.z;
+}
+}  // namespace
+
+void project_points(std::span<const core::Point> points, const RangeImageConfig& config,
+                    std::vector<int>& pixel) {
+  const Grid grid(config);
+  pixel.resize(points.size());
+  const double max_r2 = config.max_range_m * config.max_range_m;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const core::Point& p = points[i];
+    int u = 0, v = 0;
+    if (!has_direction(p) || !grid.pixel(p.x, p.y, p.z, u, v)) {
+      pixel[i] = -1;
+      continue;
+    }
+    const int px = v * config.width + u;
+    pixel[i] = range2(p) > max_r2 ? -2 - px : px;
+  }
+}
+
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
                              core::TimeNs t_ns, RangeImageWorkspace& ws,
                              RangeImageContent content) {
+  project_points(points, config, ws.pixel);
+  return build_range_image(points, ws.pixel, config, t_ns, ws, content);
+}
+
+RangeImage build_range_image(std::span<const core::Point> points, std::span<const int> pixel,
+                             const RangeImageConfig& config, core::TimeNs t_ns,
+                             RangeImageWorkspace& ws, RangeImageContent content) {
+  if (pixel.size() != points.size())
+    throw std::invalid_argument("range image: one projected pixel per point expected");
   RangeImage img;
   img.config_ = config;
   img.t_ns = t_ns;
@@ -179,27 +212,7 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
   std::vector<Cell>& cells = ws.cells;
   if (img.has_pixels_) cells.assign(npix, Cell{});
 
-  // Pass 1: the pixel of every point with a direction, -1 for none (zero, NaN, outside), and
-  // -2 - pixel for a return beyond max_range_m.
-  std::vector<int>& pixel = ws.pixel;
-  pixel.resize(points.size());
-  const double max_r2 = config.max_range_m * config.max_range_m;
-  const auto range2 = [](const core::Point& p) {
-    return static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y +
-           static_cast<double>(p.z) * p.z;
-  };
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const core::Point& p = points[i];
-    int u = 0, v = 0;
-    if (!has_direction(p) || !grid.pixel(p.x, p.y, p.z, u, v)) {
-      pixel[i] = -1;
-      continue;
-    }
-    const int px = v * w + u;
-    pixel[i] = range2(p) > max_r2 ? -2 - px : px;
-  }
-
-  // Pass 2: the points kept and their pixels; with the pixels, what the returns add up to per
+  // The points kept and their pixels; with the pixels, what the returns add up to per
   // pixel. The cells are spread over megabytes and the points jump between them, so each one is
   // fetched a few points ahead.
   img.points_.reserve(points.size());

@@ -1,7 +1,9 @@
 // The detection stage: a run of the built-in detector builds the range image without its pixels and
-// finds what it finds with them; a detector that reads pixels, or build_pixels, gets them.
+// finds what it finds with them; a detector that reads pixels, or build_pixels, gets them; a run
+// reuses the pixels earlier runs projected and builds the image of all its points.
 
 #include <catch2/catch.hpp>
+#include <deque>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -82,4 +84,41 @@ TEST_CASE("a detector that reads pixels gets them") {
   const Run r = run_stage(c);
   CHECK(r.pixels);
   CHECK(lit > 1000);  // it saw the image, not an empty one
+}
+
+TEST_CASE(
+    "a run that reuses the pixels earlier runs projected builds the image of all its points") {
+  for (const bool pixels : {false, true}) {
+    pipeline::DetectionStageConfig c;
+    c.build_pixels = pixels;
+    synthetic::StreamConfig sc;
+    sc.slotted = true;  // every scan the same size: a recycled buffer keeps no stale pixels
+    sc.invalid_fraction = 0.2;
+    synthetic::SyntheticStream s(sc, synthetic::circle(Eigen::Vector3d(12, 0, 0.5), 3.0, 3.0));
+    pipeline::DetectionStage stage(c);
+    std::deque<std::vector<core::Point>> window;  // the scans a run reads, kept apart
+    int compared = 0;
+    for (int i = 0; i < 100; ++i) {
+      const auto pts = s.next_scan();
+      window.emplace_back(pts.begin(), pts.end());
+      if (static_cast<int>(window.size()) > c.integrate_scans) window.pop_front();
+      const auto before = stage.counters().runs;
+      stage.on_scan({s.scan_time_ns(), pts}, true);
+      if (stage.counters().runs == before) continue;
+      std::vector<core::Point> all;
+      for (const auto& w : window) all.insert(all.end(), w.begin(), w.end());
+      const detect::RangeImage alone = detect::build_range_image(all, c.image, s.scan_time_ns());
+      const detect::RangeImage& run = *stage.last_image();
+      REQUIRE(run.points().size() == alone.points().size());
+      for (std::size_t k = 0; k < run.points().size(); ++k) {
+        REQUIRE(run.points()[k].x == alone.points()[k].x);
+        REQUIRE(run.points()[k].t_ns == alone.points()[k].t_ns);
+      }
+      const cv::Rect whole(0, 0, run.width(), run.height());
+      REQUIRE(run.points_in_box(whole) == alone.points_in_box(whole));
+      if (pixels) REQUIRE(cv::countNonZero(run.image() != alone.image()) == 0);
+      ++compared;
+    }
+    CHECK(compared == 10);
+  }
 }

@@ -80,8 +80,9 @@ class RangeImage {
   core::TimeNs t_ns = 0;  // time of the newest integrated scan
 
  private:
-  friend RangeImage build_range_image(std::span<const core::Point>, const RangeImageConfig&,
-                                      core::TimeNs, RangeImageWorkspace&, RangeImageContent);
+  friend RangeImage build_range_image(std::span<const core::Point>, std::span<const int>,
+                                      const RangeImageConfig&, core::TimeNs, RangeImageWorkspace&,
+                                      RangeImageContent);
   const cv::Mat& pixels(const cv::Mat& m) const;
   // The entries [first, last) of the pixels p0 <= p < p1 (row-major pixel numbers).
   std::pair<std::size_t, std::size_t> entries_of(std::size_t p0, std::size_t p1) const;
@@ -107,7 +108,7 @@ struct RangeImageWorkspace {
     std::uint32_t count = 0;  // returns within max_range_m
   };
   std::vector<Cell> cells;
-  std::vector<int> pixel;                     // per input point: its pixel, -1 for none
+  std::vector<int> pixel;                     // per input point: its pixel (project_points)
   std::vector<std::uint32_t> pixel_of_point;  // per point of the image: its pixel, to sort by
   StablePixelSortWorkspace pixel_sort;
   std::vector<int> speck_labels;
@@ -123,6 +124,17 @@ RangeImage build_range_image(std::span<const core::Point> points, const RangeIma
 // Without them, points() and the points per pixel or box are the same as with them.
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
                              core::TimeNs t_ns, RangeImageWorkspace& workspace,
+                             RangeImageContent content = RangeImageContent::pixels);
+
+// The pixel of each point as a build projects it: -1 for none (no direction, outside the field of
+// view), -2 - pixel for a return beyond max_range_m. A scan lies in several overlapping images:
+// projected once, its pixels serve each of them.
+void project_points(std::span<const core::Point> points, const RangeImageConfig& config,
+                    std::vector<int>& pixel);
+// The same build from the points' pixels as project_points gives them (one per point).
+RangeImage build_range_image(std::span<const core::Point> points, std::span<const int> pixel,
+                             const RangeImageConfig& config, core::TimeNs t_ns,
+                             RangeImageWorkspace& workspace,
                              RangeImageContent content = RangeImageContent::pixels);
 
 }  // namespace uavtrack::detect
