@@ -243,7 +243,7 @@ RangeImage build_range_image(std::span<const core::Point> points, std::span<cons
     ++cell.count;
   }
 
-  // The points by pixel, each pixel's in input order (the keys are unique: pixel, then index).
+  // The points by pixel, each pixel's in input order.
   stable_pixel_sort(ws.pixel_of_point, static_cast<std::uint32_t>(npix), img.order_,
                     img.pixel_of_entry_, ws.pixel_sort);
   if (!img.has_pixels_) return img;
