@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "block_ring.hpp"
 #include "datagram_decoder.hpp"
 #include "detection_stage.hpp"
 #include "detection_worker.hpp"
@@ -96,7 +97,7 @@ class TrackingPipeline {
   core::DualTracker tracker_;
   core::ScanAssembler assembler_;
   DatagramDecoder decoder_;  // ingest thread only
-  boost::lockfree::spsc_queue<PointBlock> ring_;
+  BlockRing ring_;
   boost::lockfree::spsc_queue<Command> commands_;
   std::atomic<std::uint32_t> signal_{0};  // bumped to wake the tracker thread
   std::atomic<bool> sleeping_{false};     // the tracker thread waits on signal_

@@ -2,6 +2,7 @@ uavtrack_add_test(pipeline_datagram_decoder test_datagram_decoder.cpp LIBS uavtr
 uavtrack_add_test(pipeline_packet_timeline test_packet_timeline.cpp LIBS uavtrack_pipeline)
 uavtrack_add_test(pipeline_tum_reader test_tum_reader.cpp LIBS uavtrack_pipeline)
 uavtrack_add_test(pipeline_detection_worker test_detection_worker.cpp LIBS uavtrack_pipeline)
+uavtrack_add_test(pipeline_block_ring test_block_ring.cpp LIBS uavtrack_pipeline)
 uavtrack_add_test(pipeline_tracking_pipeline test_tracking_pipeline.cpp
                   LIBS uavtrack_pipeline uavtrack_synthetic_capture)
 uavtrack_add_test(pipeline_replay test_replay.cpp LIBS uavtrack_pipeline uavtrack_synthetic_capture)
