@@ -11,7 +11,7 @@ uavtrack_warnings(uavtrack_alloc_counter)
 add_library(uavtrack_replay_bench STATIC replay_bench.cpp bag_replay_bench.cpp custom_msg_bag.cpp)
 target_include_directories(uavtrack_replay_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack_replay_bench PUBLIC uavtrack_pipeline uavtrack_synthetic_capture
-                                                   uavtrack_recording)
+                                                   uavtrack_recording PRIVATE uavtrack_config)
 uavtrack_warnings(uavtrack_replay_bench)
 
 # The detector's cost on synthetic scans and on a capture's.

@@ -52,7 +52,9 @@ void add_replay(CLI::App& bench) {
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
   c->add_option("--capture", a->options.capture, "Replay this capture instead");
-  c->add_option("--init", a->options.init, "Start of the track for --capture (X,Y,Z)");
+  c->add_option("--init", a->options.init,
+                "Start of the track (X,Y,Z); default: the synthetic capture's, none for --capture "
+                "(the detector searches)");
   config::add_json_option(*c, a->json, "The figures");
   c->callback([a] {
     const ReplayBenchResult r = run_replay_bench(a->options);

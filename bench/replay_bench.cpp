@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "detection_config.hpp"
 #include "replay.hpp"
 #include "synthetic_capture.hpp"
 
@@ -19,6 +20,8 @@ double peak_rss_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 }  // namespace
+
+constexpr const char* kBenchCaptureStart = "14,0,1.5";  // where the circle below starts
 
 std::string write_bench_capture(const std::string& path, double seconds) {
   capture::SyntheticCaptureSpec spec;
@@ -33,6 +36,12 @@ std::string write_bench_capture(const std::string& path, double seconds) {
 
 ReplayBenchResult run_replay_bench(const ReplayBenchOptions& o) {
   ReplayBenchResult r;
+  const auto init =
+      replay::parse_xyz(o.init.empty() && o.capture.empty() ? kBenchCaptureStart : o.init);
+  if (!o.init.empty() && !init) {
+    r.error = "--init " + o.init + ": expected X,Y,Z in metres";
+    return r;
+  }
   std::string path = o.capture;
   std::filesystem::path temp;
   if (path.empty()) {
@@ -50,7 +59,11 @@ ReplayBenchResult run_replay_bench(const ReplayBenchOptions& o) {
 
   replay::ReplayRequest q;
   q.capture = path;
-  q.init = replay::parse_xyz(o.init);
+  q.init = init;
+  if (!init) {  // as `uavtrack replay FILE` without a start: the detector searches
+    q.pipeline.detection = config::detection_config(config::DaemonConfig{});
+    q.pipeline.detection.enabled = true;
+  }
   q.progress = false;
   const replay::ReplayResult res = replay::run_replay(q);
   if (!temp.empty()) {

@@ -9,8 +9,10 @@ namespace uavtrack::bench {
 
 struct ReplayBenchOptions {
   double seconds = 60.0;  // length of the synthetic capture
-  std::string capture;    // an existing capture instead (its own start position: `init`)
-  std::string init = "14,0,1.5";
+  std::string capture;    // an existing capture instead
+  // Start of the track (X,Y,Z); empty: the synthetic capture's own start, and for `capture` none
+  // (the detector searches, as `uavtrack replay FILE` does).
+  std::string init;
 };
 
 struct ReplayBenchResult {
