@@ -39,6 +39,11 @@ class PrivateNetns {
         run_quietly("ip -n " + name_ + " link set lo up") != 0 ||
         run_quietly("ip -n " + name_ + " route add 224.0.0.0/4 dev lo") != 0)
       return;
+    // The device's fixed ports (55000, 55501, 56000, 56001, 65000) lie in the default ephemeral
+    // range (32768-60999): a socket of the emulator or the LCM link could take one first, and the
+    // daemon's bind would fail. Ephemeral ports of the namespace come from below them.
+    run_quietly("ip netns exec " + name_ +
+                " sh -c 'echo 20000 29999 > /proc/sys/net/ipv4/ip_local_port_range'");
     original_ = ::open("/proc/thread-self/ns/net", O_RDONLY | O_CLOEXEC);
     const int fd = ::open(("/run/netns/" + name_).c_str(), O_RDONLY | O_CLOEXEC);
     if (original_ >= 0 && fd >= 0) entered_ = ::setns(fd, CLONE_NEWNET) == 0;
