@@ -24,6 +24,7 @@
 #include "detection_config.hpp"
 #include "lcm_publishers.hpp"
 #include "live_ingest.hpp"
+#include "live_pipeline_config.hpp"
 #include "uavtrack/driver/emulator/demo_scene.hpp"
 #include "uavtrack/driver/emulator/emulator.hpp"
 
@@ -309,12 +310,7 @@ PipelinePhaseResult run_phase(EmulatorChild& emulator, double seconds, double ra
   lcm_io::LcmStatePublisher publisher(lcm, kStateChannel);
   TrackStarter starter{driver::emulator::DemoScene(scene_config())};
   TrackDropper dropper;
-  pipeline::PipelineConfig pc;
-  pc.tracker = config::tracker_config(defaults);
-  pc.tracker.scene.clear_ahead = true;  // as live
-  pc.scan = defaults.scan;
-  pc.ring_blocks = defaults.ring_blocks;
-  pc.wait_when_full = false;  // as live: a full ring drops
+  pipeline::PipelineConfig pc = config::live_pipeline_config(defaults);
   if (options.searching) {
     pc.detection = config::detection_config(defaults);
     pc.detection.enabled = true;

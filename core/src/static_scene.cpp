@@ -145,10 +145,8 @@ void StaticScene::make_room() {
   // the voxels, the most work, is spread over the next learn() calls (move_some).
   move_some(old_.size());  // room made before is finished first
   std::size_t live = 0;
-  for (std::size_t s = 0; s < table_.size(); ++s) {
-    const Voxel& v = table_[s];
+  for (const Voxel& v : table_)
     if (v.word != kFree && !forgotten(v, newest_)) ++live;
-  }
   std::size_t capacity = table_.size();
   while (capacity < kMaxCapacity && capacity < 4 * (live + 1)) capacity *= 2;
   if (2 * (live + 1) > capacity) return;  // at the bound: learn refuses new voxels
@@ -411,10 +409,8 @@ void StaticScene::rebuild_ground() const {
                          static_cast<std::int64_t>(std::floor(cy * inv)), 0),
                     static_cast<float>(z), kNoKey);
   };
-  for (std::size_t s = 0; s < table_.size(); ++s) {
-    const Voxel& v = table_[s];
+  for (const Voxel& v : table_)
     if (v.word != kFree && bins_seen(v) >= kGroundBins) ground_of(v);
-  }
   for (std::size_t s = old_next_; !old_.empty() && s < old_.size(); ++s) {
     const Voxel& v = old_[s];
     if (v.word != kFree && v.word != kNoKey && bins_seen(v) >= kGroundBins &&

@@ -13,6 +13,7 @@
 #include "lcm_publishers.hpp"
 #include "lcm_url.hpp"
 #include "live_ingest.hpp"
+#include "live_pipeline_config.hpp"
 #include "log_throttle.hpp"
 #include "status_loop.hpp"
 #include "systemd_notify.hpp"
@@ -96,12 +97,7 @@ int run(const config::ConfigArgs& args) {
   lcm_io::LcmStatePublisher state_publisher(lcm, cfg.lcm.state_channel);
   lcm_io::LcmStatusPublisher status_publisher(lcm, cfg.lcm.status_channel);
 
-  pipeline::PipelineConfig pc;
-  pc.tracker = config::tracker_config(cfg);
-  pc.tracker.scene.clear_ahead = true;  // live: making room in the scene stalls no state
-  pc.scan = cfg.scan;
-  pc.ring_blocks = cfg.ring_blocks;
-  pc.wait_when_full = false;  // live: a full ring drops and counts, never blocks the socket
+  pipeline::PipelineConfig pc = config::live_pipeline_config(cfg);
   pc.detection = config::detection_config(cfg);  // init_mode detect; init-mode commands switch it
   if (!pc.detection.detector_error.empty()) {
     std::fprintf(stderr, "uavtrack run: %s\n", pc.detection.detector_error.c_str());

@@ -416,6 +416,7 @@ void BuiltinDetector::group_voxels(const RangeImage& image) {
   s.voxel_of_key.reset(all.size() / 2 + 16);
   s.voxel_of_point.resize(all.size());
   s.cells.clear();
+  s.by_key.clear();
   s.lowest_z.clear();
   // Points of the learnt static scene take part in nothing: a UAV beside a wall is not joined to
   // it, and the wall is no neighbour of it.
@@ -426,9 +427,10 @@ void BuiltinDetector::group_voxels(const RangeImage& image) {
       continue;
     }
     const Cell c{cell_of(all[i].x, inv), cell_of(all[i].y, inv), cell_of(all[i].z, inv)};
-    const auto [v, added] =
-        s.voxel_of_key.insert(pack(c[0], c[1], c[2]), static_cast<std::uint32_t>(s.cells.size()));
+    const std::uint64_t key = pack(c[0], c[1], c[2]);
+    const auto [v, added] = s.voxel_of_key.insert(key, static_cast<std::uint32_t>(s.cells.size()));
     if (added) {
+      s.by_key.push_back({key, v});
       s.cells.push_back(c);
       s.lowest_z.push_back(all[i].z);
     } else {
@@ -440,9 +442,6 @@ void BuiltinDetector::group_voxels(const RangeImage& image) {
   s.group_of_voxel.resize(n);
   for (std::uint32_t v = 0; v < n; ++v) s.group_of_voxel[v] = v;
   // Whatever the order of the joins, a group's root is its smallest voxel index.
-  s.by_key.resize(n);
-  for (std::uint32_t v = 0; v < n; ++v)
-    s.by_key[v] = {pack(s.cells[v][0], s.cells[v][1], s.cells[v][2]), v};
   for_each_neighbour_pair(s.by_key, [&s](std::uint32_t a, std::uint32_t b) { s.join(a, b); });
   for (std::uint32_t v = 0; v < n; ++v) s.group_of_voxel[v] = s.find(v);  // every voxel: its root
   // Each group's extent in voxels (kept at the group's index).
