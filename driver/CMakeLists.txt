@@ -21,6 +21,7 @@ find_package(Threads REQUIRED)
 add_library(uavtrack_driver STATIC
   src/asio_udp.cpp
   src/datagram_batch.cpp
+  src/datagram_reader.cpp
   src/device_session.cpp
   src/discovery.cpp
   src/session_logic.cpp

@@ -5,6 +5,7 @@
 #include <boost/asio/ip/udp.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <utility>
@@ -12,6 +13,7 @@
 
 #include "uavtrack/driver/detail/asio_udp.hpp"
 #include "uavtrack/driver/detail/datagram_batch.hpp"
+#include "uavtrack/driver/detail/datagram_reader.hpp"
 
 namespace uavtrack::driver {
 
@@ -40,6 +42,10 @@ struct DeviceSession::Impl {
     bound_cmd_port = cmd_socket.local_endpoint().port();
     bound_data_port = data_socket.local_endpoint().port();
     logic.set_host_ports(bound_data_port, bound_cmd_port, bound_data_port);
+    // The data socket leaves the reactor for a thread of its own (a datagram every 0.4 ms).
+    data_reader = std::make_unique<detail::DatagramReader>(
+        data_socket.release(), [this](std::span<const std::uint8_t> datagram,
+                                      const Endpoint& from) { on_data(datagram, from); });
   }
 
   // The host address towards a device: the bound address, or the one the routing table picks
@@ -105,20 +111,6 @@ struct DeviceSession::Impl {
         });
   }
 
-  // Waits for the data socket to be readable, then reads every datagram waiting in batches.
-  void read_data() {
-    data_socket.async_wait(udp::socket::wait_read, [this](boost::system::error_code ec) {
-      if (ec == asio::error::operation_aborted || !data_socket.is_open()) return;
-      if (!ec) {
-        data_batch.drain(data_socket.native_handle(),
-                         [this](std::span<const std::uint8_t> datagram, const Endpoint& from) {
-                           on_data(datagram, from);
-                         });
-      }
-      read_data();
-    });
-  }
-
   void on_data(std::span<const std::uint8_t> datagram, const Endpoint& from) {
     DataResult r;
     bool have_events = false;
@@ -136,7 +128,7 @@ struct DeviceSession::Impl {
     } else if (r.verdict == DataVerdict::imu && callbacks.on_imu) {
       callbacks.on_imu(r.imu);
     }
-    if (have_events) flush_events();
+    if (have_events) asio::post(io, [this] { flush_events(); });  // events: the session's thread
   }
 
   void arm_timer() {
@@ -157,7 +149,7 @@ struct DeviceSession::Impl {
   asio::io_context io;
   udp::socket broadcast_socket;
   udp::socket cmd_socket;
-  udp::socket data_socket;
+  udp::socket data_socket;  // opened and bound here, then read by data_reader
   asio::steady_timer timer;
   detail::SocketSink cmd_sink;
   asio::ip::address_v4 host_addr;
@@ -167,7 +159,6 @@ struct DeviceSession::Impl {
   std::array<core::Point, kMaxPointsPerPacket> own_points{};
   std::span<core::Point> points;
   std::array<std::uint8_t, 2048> cmd_buf{};
-  detail::DatagramBatch data_batch;
   detail::DatagramBatch broadcast_batch;
   udp::endpoint cmd_from;
   mutable std::mutex mutex;
@@ -178,6 +169,7 @@ struct DeviceSession::Impl {
   std::thread thread;
   bool started = false;
   bool stopped = false;
+  std::unique_ptr<detail::DatagramReader> data_reader;  // last: stopped before the rest goes
 };
 
 DeviceSession::DeviceSession(DeviceSessionConfig config, DeviceSessionCallbacks callbacks,
@@ -192,15 +184,16 @@ void DeviceSession::start() {
   d.started = true;
   d.read_broadcast();
   d.read_command();
-  d.read_data();
   d.arm_timer();
   d.thread = std::thread([&d] { d.io.run(); });
+  d.data_reader->start();
 }
 
 void DeviceSession::stop() {
   Impl& d = *impl_;
   if (d.stopped) return;
   d.stopped = true;
+  d.data_reader->stop();
   auto leave = [&d] {
     {
       const std::lock_guard lock(d.mutex);
@@ -210,7 +203,6 @@ void DeviceSession::stop() {
     d.timer.cancel();
     d.broadcast_socket.close(ec);
     d.cmd_socket.close(ec);
-    d.data_socket.close(ec);
     d.io.stop();  // a handler already due would otherwise re-arm the timer
   };
   if (d.started) {

@@ -1,6 +1,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -86,4 +87,33 @@ TEST_CASE("a datagram longer than the buffer arrives cut, and the next one whole
   REQUIRE(drain(batch, rx, r) == 2);
   CHECK(r.payloads[0].size() == DatagramBatch::kMaxDatagram);
   CHECK(r.payloads[1] == std::vector<std::uint8_t>(10, 8));
+}
+
+TEST_CASE("a wait takes the first datagram and those waiting behind it, up to a batch") {
+  LoopbackSocket rx, tx;
+  const std::size_t n = DatagramBatch::kBatch + 3;
+  for (std::size_t i = 0; i < n; ++i)
+    tx.send_to(rx, std::vector<std::uint8_t>(20, static_cast<std::uint8_t>(i)));
+  DatagramBatch batch;
+  Received r;
+  const auto keep = [&](std::span<const std::uint8_t> d, const Endpoint& e) {
+    r.payloads.emplace_back(d.begin(), d.end());
+    r.from.push_back(e);
+  };
+  CHECK(batch.wait(rx.fd, keep) == DatagramBatch::kBatch);
+  CHECK(batch.wait(rx.fd, keep) == 3);
+  REQUIRE(r.payloads.size() == n);
+  for (std::size_t i = 0; i < n; ++i) CHECK(r.payloads[i].front() == static_cast<std::uint8_t>(i));
+}
+
+TEST_CASE("a wait on a silent socket ends at its receive timeout with none") {
+  LoopbackSocket rx;
+  const timeval bound{0, 20'000};
+  REQUIRE(::setsockopt(rx.fd, SOL_SOCKET, SO_RCVTIMEO, &bound, sizeof bound) == 0);
+  DatagramBatch batch;
+  Received r;
+  CHECK(batch.wait(rx.fd, [&](std::span<const std::uint8_t>, const Endpoint&) {
+    r.payloads.emplace_back();
+  }) == 0);
+  CHECK(r.payloads.empty());
 }

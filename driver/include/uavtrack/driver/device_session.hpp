@@ -1,13 +1,15 @@
 #pragma once
-// One Livox device over UDP: SessionLogic driven by Boost.Asio sockets on a thread of its own.
+// One Livox device over UDP: SessionLogic driven by Boost.Asio sockets on a thread of its own, and
+// the data socket read on a second thread (detail::DatagramReader).
 //
 // Sockets: a broadcast listener (broadcast_bind:broadcast_port), a command socket bound to
 // cmd_port (handshake, commands, heartbeats, their ACKs and pushed messages), and a data socket
 // on data_port with a large receive buffer (point and IMU packets, told apart by data type).
 // Port 0 binds an ephemeral port; the bound ports are what the handshake announces.
 //
-// Point packets are decoded into the caller's point buffer and handed to on_points from the
-// session's thread; nothing is allocated per packet. Callbacks must not block for long.
+// Point packets are decoded into the caller's point buffer and handed to on_points from the data
+// thread, as are on_imu and on_datagram; nothing is allocated per packet. on_event runs on the
+// session's thread. Callbacks must not block for long.
 
 #include <cstdint>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
-// Reads every datagram waiting on a non-blocking UDP socket, up to kBatch per system call
-// (recvmmsg), so a burst costs one wake-up and one read instead of two reads per datagram.
+// Reads the datagrams waiting on a UDP socket, up to kBatch per system call (recvmmsg), so a
+// burst costs one wake-up and one read instead of two reads per datagram.
 
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -27,7 +27,19 @@ class DatagramBatch {
       int fd,
       const std::function<void(std::span<const std::uint8_t>, const Endpoint&)>& on_datagram);
 
+  // On a blocking socket: waits for a datagram, then reads it and those waiting behind it (up to
+  // kBatch) in the same call. Returns the datagrams read; 0 when the wait ended without one (the
+  // socket's receive timeout, a shutdown, an error).
+  std::size_t wait(
+      int fd,
+      const std::function<void(std::span<const std::uint8_t>, const Endpoint&)>& on_datagram);
+
  private:
+  // One recvmmsg with flags; calls on_datagram for each datagram read. Returns its result.
+  int read_once(
+      int fd, int flags,
+      const std::function<void(std::span<const std::uint8_t>, const Endpoint&)>& on_datagram);
+
   std::array<std::array<std::uint8_t, kMaxDatagram>, kBatch> buffers_{};
   std::array<iovec, kBatch> iov_{};
   std::array<sockaddr_in, kBatch> from_{};

@@ -1,0 +1,117 @@
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "uavtrack/driver/detail/datagram_reader.hpp"
+
+using uavtrack::driver::Endpoint;
+using uavtrack::driver::detail::DatagramReader;
+using namespace std::chrono_literals;
+
+namespace {
+// A UDP socket bound to 127.0.0.1 on a port the kernel picks.
+int bound_socket(std::uint16_t& port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+  socklen_t n = sizeof a;
+  REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0);
+  port = ntohs(a.sin_port);
+  return fd;
+}
+
+void send_to(int fd, std::uint16_t port, const std::vector<std::uint8_t>& bytes) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(port);
+  REQUIRE(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a) ==
+          static_cast<ssize_t>(bytes.size()));
+}
+
+// What the reader's thread handed on, for the test's thread to wait for.
+struct Inbox {
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<std::vector<std::uint8_t>> payloads;
+  std::vector<Endpoint> from;
+  std::vector<std::thread::id> threads;
+
+  DatagramReader::OnDatagram sink() {
+    return [this](std::span<const std::uint8_t> d, const Endpoint& e) {
+      const std::lock_guard lock(m);
+      payloads.emplace_back(d.begin(), d.end());
+      from.push_back(e);
+      threads.push_back(std::this_thread::get_id());
+      cv.notify_all();
+    };
+  }
+  bool wait_for(std::size_t n) {
+    std::unique_lock lock(m);
+    return cv.wait_for(lock, 5s, [&] { return payloads.size() >= n; });
+  }
+};
+}  // namespace
+
+TEST_CASE("the reader hands on every datagram, in order, with its sender, from its own thread") {
+  std::uint16_t rx_port = 0, tx_port = 0;
+  const int rx = bound_socket(rx_port);
+  const int tx = bound_socket(tx_port);
+  Inbox inbox;
+  DatagramReader reader(rx, inbox.sink());
+  reader.start();
+  constexpr std::size_t kCount = 200;  // more than a batch, sent in bursts and one at a time
+  for (std::size_t i = 0; i < kCount; ++i) {
+    send_to(tx, rx_port, std::vector<std::uint8_t>(50 + i, static_cast<std::uint8_t>(i)));
+    if (i % 40 == 0) std::this_thread::sleep_for(2ms);
+  }
+  REQUIRE(inbox.wait_for(kCount));
+  reader.stop();
+  ::close(tx);
+  const std::lock_guard lock(inbox.m);
+  REQUIRE(inbox.payloads.size() == kCount);
+  for (std::size_t i = 0; i < kCount; ++i) {
+    REQUIRE(inbox.payloads[i].size() == 50 + i);
+    CHECK(inbox.payloads[i].front() == static_cast<std::uint8_t>(i));
+    CHECK(inbox.from[i] == Endpoint{{127, 0, 0, 1}, tx_port});
+    CHECK(inbox.threads[i] != std::this_thread::get_id());
+  }
+}
+
+TEST_CASE("stopping a reader blocked on a silent socket returns without waiting out its bound") {
+  std::uint16_t port = 0;
+  const int rx = bound_socket(port);
+  Inbox inbox;
+  DatagramReader reader(rx, inbox.sink());
+  reader.start();
+  std::this_thread::sleep_for(20ms);  // the thread is in its wait
+  const auto t0 = std::chrono::steady_clock::now();
+  reader.stop();
+  const auto took = std::chrono::steady_clock::now() - t0;
+  CHECK(took < 150ms);  // the shutdown woke it; the 200 ms receive bound did not
+  CHECK(inbox.payloads.empty());
+  reader.stop();  // again: nothing left to do
+}
+
+TEST_CASE("a reader never started closes its socket on stop") {
+  std::uint16_t port = 0;
+  const int rx = bound_socket(port);
+  {
+    Inbox inbox;
+    DatagramReader reader(rx, inbox.sink());
+  }
+  CHECK(::fcntl(rx, F_GETFD) == -1);  // closed by the destructor
+}
