@@ -82,7 +82,8 @@ void TrackingPipeline::queue_staging() {
   // later period than the previous block's) or when the ring fills up: about once per scan instead
   // of once per datagram. The blocks in between wait in the ring; nothing else needs them sooner.
   if (staging_.count == 0) return;
-  const std::int64_t period = staging_.points[staging_.count - 1].t_ns / c_.scan.period_ns;
+  last_pushed_t_ns_ = staging_.points[staging_.count - 1].t_ns;
+  const std::int64_t period = last_pushed_t_ns_ / c_.scan.period_ns;
   if (period != last_pushed_period_ || waiting >= wake_backlog_) wake();
   last_pushed_period_ = period;
 }

@@ -59,6 +59,10 @@ class TrackingPipeline {
   // Ingest thread: points decoded elsewhere (a recording's messages), with their sensor times;
   // queued in blocks like a datagram's points.
   void push_points(std::span<const core::Point> points, std::int64_t arrival_ns);
+  // Ingest thread: sensor time of the newest point queued (0: none yet), and the scan period: the
+  // block that closes the newest point's scan is the first with a point in the next period.
+  std::int64_t newest_pushed_t_ns() const { return last_pushed_t_ns_; }
+  std::int64_t scan_period_ns() const { return c_.scan.period_ns; }
   // Any thread: start the track at p (with velocity v), or drop it. False when the command queue
   // was full and the command was dropped.
   bool command_start(const Eigen::Vector3d& p, const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
@@ -106,6 +110,7 @@ class TrackingPipeline {
   std::thread thread_;
   PointBlock staging_;                   // ingest thread: decode target
   std::int64_t last_pushed_period_ = 0;  // ingest thread: scan period of the last block's end
+  std::int64_t last_pushed_t_ns_ = 0;    // ingest thread: sensor time of the last block's end
   std::size_t wake_backlog_;             // this many waiting blocks wake the tracker regardless
 
   std::unique_ptr<DetectionStage> detection_;

@@ -3,8 +3,28 @@
 #include <arpa/inet.h>
 
 #include <cerrno>
+#include <cstring>
+#include <ctime>
 
 namespace uavtrack::driver::detail {
+
+bool stamp_receipts(int fd) {
+  const int on = 1;
+  return ::setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0;
+}
+
+namespace {
+std::int64_t receipt_of(msghdr& h) {
+  for (cmsghdr* c = CMSG_FIRSTHDR(&h); c != nullptr; c = CMSG_NXTHDR(&h, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+      timespec ts{};
+      std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+      return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+    }
+  }
+  return 0;
+}
+}  // namespace
 
 DatagramBatch::DatagramBatch() {
   for (std::size_t i = 0; i < kBatch; ++i) {
@@ -14,12 +34,12 @@ DatagramBatch::DatagramBatch() {
   }
 }
 
-int DatagramBatch::read_once(
-    int fd, int flags,
-    const std::function<void(std::span<const std::uint8_t>, const Endpoint&)>& on_datagram) {
+int DatagramBatch::read_once(int fd, int flags, const OnDatagram& on_datagram) {
   for (std::size_t i = 0; i < kBatch; ++i) {  // recvmmsg overwrites the lengths
     headers_[i].msg_hdr.msg_name = &from_[i];
     headers_[i].msg_hdr.msg_namelen = sizeof(sockaddr_in);
+    headers_[i].msg_hdr.msg_control = control_[i].data();
+    headers_[i].msg_hdr.msg_controllen = kControl;
   }
   const int n = ::recvmmsg(fd, headers_.data(), kBatch, flags, nullptr);
   for (int i = 0; i < n; ++i) {
@@ -31,14 +51,13 @@ int DatagramBatch::read_once(
                  static_cast<std::uint8_t>(ip >> 8), static_cast<std::uint8_t>(ip)};
       from.port = ntohs(from_[k].sin_port);
     }
-    on_datagram(std::span<const std::uint8_t>(buffers_[k].data(), headers_[k].msg_len), from);
+    on_datagram(std::span<const std::uint8_t>(buffers_[k].data(), headers_[k].msg_len), from,
+                receipt_of(headers_[k].msg_hdr));
   }
   return n;
 }
 
-std::size_t DatagramBatch::drain(
-    int fd,
-    const std::function<void(std::span<const std::uint8_t>, const Endpoint&)>& on_datagram) {
+std::size_t DatagramBatch::drain(int fd, const OnDatagram& on_datagram) {
   std::size_t total = 0;
   for (;;) {
     const int n = read_once(fd, MSG_DONTWAIT, on_datagram);
@@ -49,9 +68,7 @@ std::size_t DatagramBatch::drain(
   }
 }
 
-std::size_t DatagramBatch::wait(
-    int fd,
-    const std::function<void(std::span<const std::uint8_t>, const Endpoint&)>& on_datagram) {
+std::size_t DatagramBatch::wait(int fd, const OnDatagram& on_datagram) {
   // MSG_WAITFORONE: block for the first datagram only, then take what is already there.
   const int n = read_once(fd, MSG_WAITFORONE, on_datagram);
   return n > 0 ? static_cast<std::size_t>(n) : 0;

@@ -5,17 +5,19 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace uavtrack::driver::detail {
 
-DatagramReader::DatagramReader(int fd, OnDatagram on_datagram)
-    : fd_(fd), on_datagram_(std::move(on_datagram)) {
+DatagramReader::DatagramReader(int fd, OnDatagram on_datagram, QuietFor quiet_for)
+    : fd_(fd), on_datagram_(std::move(on_datagram)), quiet_for_(std::move(quiet_for)) {
   const int flags = ::fcntl(fd_, F_GETFL);
   if (flags >= 0) ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
   // A bound on the wait, should a shutdown not wake it: stop() then takes at most this long.
   const timeval bound{0, 200'000};
   ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &bound, sizeof bound);
+  stamp_receipts(fd_);  // without, datagrams come with 0 and the caller uses its own clock
 }
 
 DatagramReader::~DatagramReader() { stop(); }
@@ -35,10 +37,17 @@ void DatagramReader::stop() {
 }
 
 void DatagramReader::run() {
-  const OnDatagram forward = [this](std::span<const std::uint8_t> datagram, const Endpoint& from) {
-    if (!stopping_.load(std::memory_order_relaxed)) on_datagram_(datagram, from);
+  const OnDatagram forward = [this](std::span<const std::uint8_t> datagram, const Endpoint& from,
+                                    std::int64_t received_ns) {
+    if (!stopping_.load(std::memory_order_relaxed)) on_datagram_(datagram, from, received_ns);
   };
-  while (!stopping_.load(std::memory_order_relaxed)) batch_.wait(fd_, forward);
+  while (!stopping_.load(std::memory_order_relaxed)) {
+    const std::size_t n = batch_.wait(fd_, forward);
+    if (n == DatagramBatch::kBatch) batch_.drain(fd_, forward);  // more were waiting
+    if (n == 0 || !quiet_for_ || stopping_.load(std::memory_order_relaxed)) continue;
+    const auto quiet = std::min<std::chrono::nanoseconds>(quiet_for_(), kLongestQuiet);
+    if (quiet.count() > 0) std::this_thread::sleep_for(quiet);
+  }
 }
 
 }  // namespace uavtrack::driver::detail

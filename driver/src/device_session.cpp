@@ -44,8 +44,10 @@ struct DeviceSession::Impl {
     logic.set_host_ports(bound_data_port, bound_cmd_port, bound_data_port);
     // The data socket leaves the reactor for a thread of its own (a datagram every 0.4 ms).
     data_reader = std::make_unique<detail::DatagramReader>(
-        data_socket.release(), [this](std::span<const std::uint8_t> datagram,
-                                      const Endpoint& from) { on_data(datagram, from); });
+        data_socket.release(),
+        [this](std::span<const std::uint8_t> datagram, const Endpoint& from,
+               std::int64_t received_ns) { on_data(datagram, from, received_ns); },
+        callbacks.quiet_for);
   }
 
   // The host address towards a device: the bound address, or the one the routing table picks
@@ -81,14 +83,14 @@ struct DeviceSession::Impl {
       if (ec == asio::error::operation_aborted || !broadcast_socket.is_open()) return;
       if (!ec) {
         bool have_events = false;
-        broadcast_batch.drain(
-            broadcast_socket.native_handle(),
-            [this, &have_events](std::span<const std::uint8_t> datagram, const Endpoint& from) {
-              const std::lock_guard lock(mutex);
-              logic.on_broadcast_datagram(SteadyClock::now(), from, datagram, local_ip_of,
-                                          cmd_sink);
-              have_events = have_events || logic.has_events();
-            });
+        broadcast_batch.drain(broadcast_socket.native_handle(),
+                              [this, &have_events](std::span<const std::uint8_t> datagram,
+                                                   const Endpoint& from, std::int64_t) {
+                                const std::lock_guard lock(mutex);
+                                logic.on_broadcast_datagram(SteadyClock::now(), from, datagram,
+                                                            local_ip_of, cmd_sink);
+                                have_events = have_events || logic.has_events();
+                              });
         if (have_events) flush_events();
       }
       read_broadcast();
@@ -111,7 +113,8 @@ struct DeviceSession::Impl {
         });
   }
 
-  void on_data(std::span<const std::uint8_t> datagram, const Endpoint& from) {
+  void on_data(std::span<const std::uint8_t> datagram, const Endpoint& from,
+               std::int64_t received_ns) {
     DataResult r;
     bool have_events = false;
     {
@@ -122,7 +125,7 @@ struct DeviceSession::Impl {
     // Malformed datagrams from the device go on too: the recorder keeps what came, and the
     // pipeline's decoder counts them as replay does.
     if (r.verdict != DataVerdict::foreign && callbacks.on_datagram)
-      callbacks.on_datagram(datagram, from);
+      callbacks.on_datagram(datagram, from, received_ns);
     if (r.verdict == DataVerdict::points && callbacks.on_points) {
       callbacks.on_points(r.points, points.first(r.points.point_count));
     } else if (r.verdict == DataVerdict::imu && callbacks.on_imu) {

@@ -1,5 +1,6 @@
 #include "live_ingest.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace uavtrack::live {
@@ -25,7 +26,14 @@ LiveIngest::LiveIngest(driver::DeviceSessionConfig config, pipeline::TrackingPip
   driver::DeviceSessionCallbacks callbacks;
   callbacks.on_event = std::move(on_event);
   callbacks.on_datagram = [this](std::span<const std::uint8_t> payload,
-                                 const driver::Endpoint& from) { on_datagram(payload, from); };
+                                 const driver::Endpoint& from, std::int64_t received_ns) {
+    on_datagram(payload, from, received_ns);
+  };
+  // With a pipeline, reads pause until shortly before the datagram that closes a scan is due.
+  if (pipeline_) {
+    pacer_.emplace(pipeline_->scan_period_ns());
+    callbacks.quiet_for = [this] { return pacer_->quiet(realtime_ns()); };
+  }
   session_ = std::make_unique<driver::DeviceSession>(std::move(config), std::move(callbacks));
 }
 
@@ -38,14 +46,21 @@ void LiveIngest::stop() {
   if (recorder_) recorder_->flush();
 }
 
-void LiveIngest::on_datagram(std::span<const std::uint8_t> payload, const driver::Endpoint& from) {
+void LiveIngest::on_datagram(std::span<const std::uint8_t> payload, const driver::Endpoint& from,
+                             std::int64_t received_ns) {
   datagrams_.fetch_add(1, std::memory_order_relaxed);
-  if (pipeline_) pipeline_->push_datagram(payload, pipeline::monotonic_ns());
+  // The kernel's receipt time, on the host's monotonic clock for the latency of states.
+  const std::int64_t now = realtime_ns();
+  const std::int64_t received = received_ns > 0 ? received_ns : now;
+  if (pipeline_) {
+    pipeline_->push_datagram(payload,
+                             pipeline::monotonic_ns() - std::max<std::int64_t>(0, now - received));
+    pacer_->observe(received, pipeline_->newest_pushed_t_ns());
+  }
   if (recorder_) {
     const driver::UdpDatagram d{host_order(from.ip), host_ip_, from.port, session_->data_port(),
                                 payload};
-    if (!recorder_->write(realtime_ns(), d))
-      record_failures_.fetch_add(1, std::memory_order_relaxed);
+    if (!recorder_->write(received, d)) record_failures_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 

@@ -1,11 +1,14 @@
 #pragma once
 // The ingest side of the live daemon: the device session's data datagrams, as they came, into the
-// tracking pipeline (the same decoder as replay) and, when recording, into a pcap file.
+// tracking pipeline (the same decoder as replay) and, when recording, into a pcap file, each with
+// the time the kernel received it. With a pipeline, reads are paced by a ReadPacer.
 
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 
+#include "read_pacer.hpp"
 #include "tracking_pipeline.hpp"
 #include "uavtrack/driver/device_session.hpp"
 #include "uavtrack/driver/rotating_pcap_writer.hpp"
@@ -29,13 +32,15 @@ class LiveIngest {
   std::uint64_t record_failures() const { return record_failures_.load(); }
 
  private:
-  void on_datagram(std::span<const std::uint8_t> payload, const driver::Endpoint& from);
+  void on_datagram(std::span<const std::uint8_t> payload, const driver::Endpoint& from,
+                   std::int64_t received_ns);
 
   pipeline::TrackingPipeline* pipeline_;
   driver::RotatingPcapWriter* recorder_;
   std::uint32_t host_ip_ = 0;
   std::atomic<std::uint64_t> datagrams_{0};
   std::atomic<std::uint64_t> record_failures_{0};
+  std::optional<ReadPacer> pacer_;  // with a pipeline; the session's data thread only
   std::unique_ptr<driver::DeviceSession> session_;
 };
 

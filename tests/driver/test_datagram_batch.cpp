@@ -5,13 +5,17 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "uavtrack/driver/detail/datagram_batch.hpp"
 
 using uavtrack::driver::Endpoint;
 using uavtrack::driver::detail::DatagramBatch;
+using uavtrack::driver::detail::OnDatagram;
+using uavtrack::driver::detail::stamp_receipts;
 
 namespace {
 // A UDP socket bound to 127.0.0.1 on a port the kernel picks.
@@ -43,13 +47,24 @@ struct LoopbackSocket {
 struct Received {
   std::vector<std::vector<std::uint8_t>> payloads;
   std::vector<Endpoint> from;
+  std::vector<std::int64_t> received_ns;
+  OnDatagram keep() {
+    return [this](std::span<const std::uint8_t> d, const Endpoint& e, std::int64_t t) {
+      payloads.emplace_back(d.begin(), d.end());
+      from.push_back(e);
+      received_ns.push_back(t);
+    };
+  }
 };
 
 std::size_t drain(DatagramBatch& batch, const LoopbackSocket& s, Received& r) {
-  return batch.drain(s.fd, [&](std::span<const std::uint8_t> d, const Endpoint& e) {
-    r.payloads.emplace_back(d.begin(), d.end());
-    r.from.push_back(e);
-  });
+  return batch.drain(s.fd, r.keep());
+}
+
+std::int64_t realtime_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 }  // namespace
 
@@ -96,12 +111,8 @@ TEST_CASE("a wait takes the first datagram and those waiting behind it, up to a 
     tx.send_to(rx, std::vector<std::uint8_t>(20, static_cast<std::uint8_t>(i)));
   DatagramBatch batch;
   Received r;
-  const auto keep = [&](std::span<const std::uint8_t> d, const Endpoint& e) {
-    r.payloads.emplace_back(d.begin(), d.end());
-    r.from.push_back(e);
-  };
-  CHECK(batch.wait(rx.fd, keep) == DatagramBatch::kBatch);
-  CHECK(batch.wait(rx.fd, keep) == 3);
+  CHECK(batch.wait(rx.fd, r.keep()) == DatagramBatch::kBatch);
+  CHECK(batch.wait(rx.fd, r.keep()) == 3);
   REQUIRE(r.payloads.size() == n);
   for (std::size_t i = 0; i < n; ++i) CHECK(r.payloads[i].front() == static_cast<std::uint8_t>(i));
 }
@@ -112,8 +123,26 @@ TEST_CASE("a wait on a silent socket ends at its receive timeout with none") {
   REQUIRE(::setsockopt(rx.fd, SOL_SOCKET, SO_RCVTIMEO, &bound, sizeof bound) == 0);
   DatagramBatch batch;
   Received r;
-  CHECK(batch.wait(rx.fd, [&](std::span<const std::uint8_t>, const Endpoint&) {
-    r.payloads.emplace_back();
-  }) == 0);
+  CHECK(batch.wait(rx.fd, r.keep()) == 0);
   CHECK(r.payloads.empty());
+}
+
+TEST_CASE("a stamped socket gives each datagram the time the kernel received it, an unstamped 0") {
+  LoopbackSocket stamped, plain, tx;
+  REQUIRE(stamp_receipts(stamped.fd));
+  // The kernel turns receive stamps on in deferred work when the first socket asks; until then
+  // a datagram is stamped when read.
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const std::int64_t before = realtime_now_ns();
+  tx.send_to(stamped, std::vector<std::uint8_t>(30, 1));
+  tx.send_to(plain, std::vector<std::uint8_t>(30, 2));
+  const std::int64_t sent = realtime_now_ns();
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // read well after the receipt
+  DatagramBatch batch;
+  Received r, q;
+  REQUIRE(drain(batch, stamped, r) == 1);
+  REQUIRE(drain(batch, plain, q) == 1);
+  CHECK(r.received_ns[0] >= before);
+  CHECK(r.received_ns[0] <= sent);  // not the time of the read, 30 ms later
+  CHECK(q.received_ns[0] == 0);
 }

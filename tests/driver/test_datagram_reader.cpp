@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <condition_variable>
@@ -16,6 +17,7 @@
 
 using uavtrack::driver::Endpoint;
 using uavtrack::driver::detail::DatagramReader;
+using uavtrack::driver::detail::OnDatagram;
 using namespace std::chrono_literals;
 
 namespace {
@@ -42,6 +44,12 @@ void send_to(int fd, std::uint16_t port, const std::vector<std::uint8_t>& bytes)
           static_cast<ssize_t>(bytes.size()));
 }
 
+std::int64_t realtime_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 // What the reader's thread handed on, for the test's thread to wait for.
 struct Inbox {
   std::mutex m;
@@ -49,13 +57,17 @@ struct Inbox {
   std::vector<std::vector<std::uint8_t>> payloads;
   std::vector<Endpoint> from;
   std::vector<std::thread::id> threads;
+  std::vector<std::int64_t> received_ns;  // the kernel's receipt
+  std::vector<std::int64_t> handed_ns;    // the hand-on, same clock
 
-  DatagramReader::OnDatagram sink() {
-    return [this](std::span<const std::uint8_t> d, const Endpoint& e) {
+  OnDatagram sink() {
+    return [this](std::span<const std::uint8_t> d, const Endpoint& e, std::int64_t t) {
       const std::lock_guard lock(m);
       payloads.emplace_back(d.begin(), d.end());
       from.push_back(e);
       threads.push_back(std::this_thread::get_id());
+      received_ns.push_back(t);
+      handed_ns.push_back(realtime_now_ns());
       cv.notify_all();
     };
   }
@@ -88,7 +100,37 @@ TEST_CASE("the reader hands on every datagram, in order, with its sender, from i
     CHECK(inbox.payloads[i].front() == static_cast<std::uint8_t>(i));
     CHECK(inbox.from[i] == Endpoint{{127, 0, 0, 1}, tx_port});
     CHECK(inbox.threads[i] != std::this_thread::get_id());
+    CHECK(inbox.received_ns[i] > 0);  // the reader asks for receipt times
   }
+}
+
+TEST_CASE("a reader told to keep quiet sleeps, then hands on what came meanwhile, with receipts") {
+  std::uint16_t rx_port = 0, tx_port = 0;
+  const int rx = bound_socket(rx_port);
+  const int tx = bound_socket(tx_port);
+  Inbox inbox;
+  std::atomic<int> asked{0};
+  // Quiet after the first read (60 ms asked, kLongestQuiet slept), then never again.
+  DatagramReader reader(rx, inbox.sink(), [&asked] {
+    return asked++ == 0 ? std::chrono::nanoseconds(60ms) : std::chrono::nanoseconds(0);
+  });
+  reader.start();
+  send_to(tx, rx_port, {0});
+  REQUIRE(inbox.wait_for(1));
+  std::this_thread::sleep_for(5ms);  // the reader sleeps now, 15 ms more
+  for (std::uint8_t i = 1; i <= 5; ++i) send_to(tx, rx_port, {i});
+  const std::int64_t sent = realtime_now_ns();
+  REQUIRE(inbox.wait_for(6));
+  reader.stop();
+  ::close(tx);
+  const std::lock_guard lock(inbox.m);
+  REQUIRE(inbox.payloads.size() == 6);
+  for (std::size_t i = 1; i < 6; ++i) {
+    CHECK(inbox.payloads[i] == std::vector<std::uint8_t>{static_cast<std::uint8_t>(i)});
+    CHECK(inbox.received_ns[i] <= sent);            // received as sent ...
+    CHECK(inbox.handed_ns[i] - sent > 8'000'000);  // ... handed on after the quiet
+  }
+  CHECK(asked.load() == 2);  // after the first read and after the one that took the five
 }
 
 TEST_CASE("stopping a reader blocked on a silent socket returns without waiting out its bound") {

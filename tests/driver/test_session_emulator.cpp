@@ -128,16 +128,24 @@ EmulatorNetConfig emulator_net() {
 // A session and an emulator wired to each other.
 struct Rig {
   explicit Rig(DeviceSessionConfig sc = session_config())
-      : session(std::move(sc),
-                {[this](const PointPacket& p, std::span<const Point> pts) {
-                   recorder.point_packet(p, pts);
-                 },
-                 [this](const ImuPacket& p) { recorder.imu(p); },
-                 [this](const SessionEvent& e) { recorder.event(e); },
-                 [this](std::span<const std::uint8_t>, const Endpoint& from) {
-                   if (from.ip == kDeviceIp) ++datagrams_from_device;
-                 }},
-                buffer),
+      : session(
+            std::move(sc),
+            {[this](const PointPacket& p, std::span<const Point> pts) {
+               recorder.point_packet(p, pts);
+             },
+             [this](const ImuPacket& p) { recorder.imu(p); },
+             [this](const SessionEvent& e) { recorder.event(e); },
+             [this](std::span<const std::uint8_t>, const Endpoint& from, std::int64_t received_ns) {
+               if (from.ip != kDeviceIp) return;
+               ++datagrams_from_device;
+               // The kernel's receipt time, within a minute of the host's clock now.
+               const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                    std::chrono::system_clock::now().time_since_epoch())
+                                    .count();
+               if (received_ns > now - 60'000'000'000 && received_ns <= now) ++datagrams_stamped;
+             },
+             {}},  // reads as datagrams come
+            buffer),
         queue(std::make_shared<QueuedPointFeed>()),
         emulator(emulator_config(session.broadcast_port()),
                  std::make_shared<PointPacketFeed>(queue), emulator_net()) {}
@@ -150,6 +158,7 @@ struct Rig {
 
   Recorder recorder;
   std::atomic<std::size_t> datagrams_from_device{0};  // raw data datagrams handed over
+  std::atomic<std::size_t> datagrams_stamped{0};      // ... with the kernel's receipt time
   std::array<Point, kMaxPointsPerPacket> buffer{};
   DeviceSession session;
   std::shared_ptr<QueuedPointFeed> queue;
@@ -212,6 +221,7 @@ TEST_CASE("session connects to the emulator and points flow", "[driver][integrat
   REQUIRE(wait_until([&rig] { return rig.session.snapshot().stats.packet_rate_hz > 0.0; }, 2s));
   // Each accepted datagram also reaches on_datagram as raw bytes, points and IMU alike.
   CHECK(rig.datagrams_from_device.load() >= 20);
+  CHECK(rig.datagrams_stamped.load() == rig.datagrams_from_device.load());
 
   const std::size_t seen = rig.recorder.packet_count();  // counted before each callback runs
   const auto snap = rig.session.snapshot();

@@ -11,6 +11,7 @@
 // thread, as are on_imu and on_datagram; nothing is allocated per packet. on_event runs on the
 // session's thread. Callbacks must not block for long.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -40,7 +41,13 @@ struct DeviceSessionCallbacks {
   std::function<void(const SessionEvent& event)> on_event;
   // Every data datagram from the connected device (points, IMU or malformed), as it came: the
   // recorder writes these bytes, and the tracking pipeline decodes them as replay does.
-  std::function<void(std::span<const std::uint8_t> payload, const Endpoint& from)> on_datagram;
+  // received_ns: CLOCK_REALTIME of its receipt by the kernel (0: not known; use the time now).
+  std::function<void(std::span<const std::uint8_t> payload, const Endpoint& from,
+                     std::int64_t received_ns)>
+      on_datagram;
+  // Asked on the data thread after datagrams were handed on: how long the next ones may wait
+  // in the socket (detail::DatagramReader::QuietFor). Empty: every datagram is read as it comes.
+  std::function<std::chrono::nanoseconds()> quiet_for;
 };
 
 class DeviceSession {
