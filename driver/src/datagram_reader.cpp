@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <utility>
 
 namespace uavtrack::driver::detail {
@@ -43,6 +44,11 @@ void DatagramReader::run() {
   };
   while (!stopping_.load(std::memory_order_relaxed)) {
     const std::size_t n = batch_.wait(fd_, forward);
+    if (n == 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR &&
+        !stopping_.load(std::memory_order_relaxed)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // a socket error: no busy loop
+      continue;
+    }
     if (n == DatagramBatch::kBatch) batch_.drain(fd_, forward);  // more were waiting
     if (n == 0 || !quiet_for_ || stopping_.load(std::memory_order_relaxed)) continue;
     const auto quiet = std::min<std::chrono::nanoseconds>(quiet_for_(), kLongestQuiet);

@@ -13,9 +13,11 @@ void ReadPacer::restart(std::int64_t received_ns, std::int64_t t_ns) {
 }
 
 void ReadPacer::observe(std::int64_t received_ns, std::int64_t newest_t_ns) {
-  if (newest_t_ns <= 0) return;                         // no point yet
-  if (have_point_ && newest_t_ns == newest_t_) return;  // no new point (IMU, a rejected one)
-  if (!have_point_ || newest_t_ns < newest_t_ || received_ns < window_received_) {
+  if (newest_t_ns <= 0) return;  // no point yet
+  // No new point (an IMU packet, a rejected one), or a late packet's older one.
+  const bool new_clock = have_point_ && newest_t_ns < newest_t_ - kNewClock;
+  if (have_point_ && newest_t_ns <= newest_t_ && !new_clock) return;
+  if (!have_point_ || new_clock || received_ns < window_received_) {
     restart(received_ns, newest_t_ns);  // the first point, a new sensor clock, a host step back
   } else if (received_ns - window_received_ >= std::chrono::nanoseconds(kWindow).count()) {
     const std::int64_t receipt = received_ns - window_received_;

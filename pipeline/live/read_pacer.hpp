@@ -21,6 +21,9 @@ class ReadPacer {
   static constexpr std::chrono::microseconds kMargin{1500};
   // The lag is the least over the last one to two windows; the rate is measured over one.
   static constexpr std::chrono::milliseconds kWindow{100};
+  // A point this much older than the newest is a new sensor clock (a late packet is at most a
+  // scan older).
+  static constexpr std::int64_t kNewClock = 1'000'000'000;
 
   explicit ReadPacer(std::int64_t scan_period_ns) : period_ns_(scan_period_ns) {}
 

@@ -81,6 +81,16 @@ TEST_CASE("a new sensor clock starts the rate's measure again") {
   CHECK(p.quiet(r + kMs) == 0ns);
 }
 
+TEST_CASE("a late packet's older point changes nothing") {
+  ReadPacer p(kPeriod);
+  const std::int64_t t_end = 1'000 * kMs + 302 * kMs;
+  const std::int64_t r = feed(p, 1'000 * kMs, 5'000 * kMs, t_end);
+  const auto before = p.quiet(r + kMs);
+  REQUIRE(before > 0ns);
+  p.observe(r + kMs, t_end - 5 * kMs);  // a packet 5 ms late, reordered on the way
+  CHECK(p.quiet(r + kMs) == before);
+}
+
 TEST_CASE("a datagram without a new point changes nothing") {
   ReadPacer p(kPeriod);
   const std::int64_t t_end = 1'000 * kMs + 302 * kMs;
