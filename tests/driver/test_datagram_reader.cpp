@@ -110,16 +110,23 @@ TEST_CASE("a reader told to keep quiet sleeps, then hands on what came meanwhile
   const int tx = bound_socket(tx_port);
   Inbox inbox;
   std::atomic<int> asked{0};
-  // Quiet after the first read (60 ms asked, kLongestQuiet slept), then never again.
-  DatagramReader reader(rx, inbox.sink(), [&asked] {
-    return asked++ == 0 ? std::chrono::nanoseconds(60ms) : std::chrono::nanoseconds(0);
+  std::atomic<bool> sent_all{false};
+  // Quiet after the first read, then never again: 60 ms asked, kLongestQuiet (20 ms) slept. The
+  // quiet begins once the five below are in the socket, however slow this machine is.
+  DatagramReader reader(rx, inbox.sink(), [&] {
+    if (asked++ != 0) return std::chrono::nanoseconds(0);
+    while (!sent_all.load()) std::this_thread::sleep_for(1ms);
+    return std::chrono::nanoseconds(60ms);
   });
   reader.start();
+  // The kernel turns receive stamps on in deferred work; until then a datagram is stamped when
+  // read.
+  std::this_thread::sleep_for(50ms);
   send_to(tx, rx_port, {0});
   REQUIRE(inbox.wait_for(1));
-  std::this_thread::sleep_for(5ms);  // the reader sleeps now, 15 ms more
   for (std::uint8_t i = 1; i <= 5; ++i) send_to(tx, rx_port, {i});
   const std::int64_t sent = realtime_now_ns();
+  sent_all = true;
   REQUIRE(inbox.wait_for(6));
   reader.stop();
   ::close(tx);
@@ -127,10 +134,10 @@ TEST_CASE("a reader told to keep quiet sleeps, then hands on what came meanwhile
   REQUIRE(inbox.payloads.size() == 6);
   for (std::size_t i = 1; i < 6; ++i) {
     CHECK(inbox.payloads[i] == std::vector<std::uint8_t>{static_cast<std::uint8_t>(i)});
-    CHECK(inbox.received_ns[i] <= sent);            // received as sent ...
-    CHECK(inbox.handed_ns[i] - sent > 8'000'000);  // ... handed on after the quiet
+    CHECK(inbox.received_ns[i] <= sent);             // received as sent ...
+    CHECK(inbox.handed_ns[i] - sent >= 19'000'000);  // ... handed on after the quiet
   }
-  CHECK(asked.load() == 2);  // after the first read and after the one that took the five
+  CHECK(asked.load() >= 1);  // and once more after the five, unless stop() came first
 }
 
 TEST_CASE("stopping a reader blocked on a silent socket returns without waiting out its bound") {
