@@ -1,8 +1,5 @@
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/time.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -10,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "loopback_udp.hpp"
 #include "uavtrack/driver/detail/datagram_batch.hpp"
 
 using uavtrack::driver::Endpoint;
@@ -18,31 +16,8 @@ using uavtrack::driver::detail::OnDatagram;
 using uavtrack::driver::detail::stamp_receipts;
 
 namespace {
-// A UDP socket bound to 127.0.0.1 on a port the kernel picks.
-struct LoopbackSocket {
-  int fd = -1;
-  std::uint16_t port = 0;
-  LoopbackSocket() {
-    fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-    REQUIRE(fd >= 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-    socklen_t n = sizeof a;
-    REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0);
-    port = ntohs(a.sin_port);
-  }
-  ~LoopbackSocket() { ::close(fd); }
-  void send_to(const LoopbackSocket& to, const std::vector<std::uint8_t>& bytes) const {
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = htons(to.port);
-    REQUIRE(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&a),
-                     sizeof a) == static_cast<ssize_t>(bytes.size()));
-  }
-};
+using uavtrack::test::LoopbackSocket;
+using uavtrack::test::realtime_now_ns;
 
 struct Received {
   std::vector<std::vector<std::uint8_t>> payloads;
@@ -61,11 +36,6 @@ std::size_t drain(DatagramBatch& batch, const LoopbackSocket& s, Received& r) {
   return batch.drain(s.fd, r.keep());
 }
 
-std::int64_t realtime_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 }  // namespace
 
 TEST_CASE("an empty socket gives no datagram and does not block") {

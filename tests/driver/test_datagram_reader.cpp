@@ -1,8 +1,4 @@
-#include <arpa/inet.h>
 #include <fcntl.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <catch2/catch.hpp>
@@ -13,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "loopback_udp.hpp"
 #include "uavtrack/driver/detail/datagram_reader.hpp"
 
 using uavtrack::driver::Endpoint;
@@ -21,34 +18,8 @@ using uavtrack::driver::detail::OnDatagram;
 using namespace std::chrono_literals;
 
 namespace {
-// A UDP socket bound to 127.0.0.1 on a port the kernel picks.
-int bound_socket(std::uint16_t& port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  REQUIRE(fd >= 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-  socklen_t n = sizeof a;
-  REQUIRE(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0);
-  port = ntohs(a.sin_port);
-  return fd;
-}
-
-void send_to(int fd, std::uint16_t port, const std::vector<std::uint8_t>& bytes) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  REQUIRE(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a) ==
-          static_cast<ssize_t>(bytes.size()));
-}
-
-std::int64_t realtime_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using uavtrack::test::LoopbackSocket;
+using uavtrack::test::realtime_now_ns;
 
 // What the reader's thread handed on, for the test's thread to wait for.
 struct Inbox {
@@ -79,41 +50,38 @@ struct Inbox {
 }  // namespace
 
 TEST_CASE("the reader hands on every datagram, in order, with its sender, from its own thread") {
-  std::uint16_t rx_port = 0, tx_port = 0;
-  const int rx = bound_socket(rx_port);
-  const int tx = bound_socket(tx_port);
+  LoopbackSocket rx, tx;
+  const std::uint16_t rx_port = rx.port;
   Inbox inbox;
-  DatagramReader reader(rx, inbox.sink());
+  DatagramReader reader(rx.release(), inbox.sink());
   reader.start();
   constexpr std::size_t kCount = 200;  // more than a batch, sent in bursts and one at a time
   for (std::size_t i = 0; i < kCount; ++i) {
-    send_to(tx, rx_port, std::vector<std::uint8_t>(50 + i, static_cast<std::uint8_t>(i)));
+    tx.send_to(rx_port, std::vector<std::uint8_t>(50 + i, static_cast<std::uint8_t>(i)));
     if (i % 40 == 0) std::this_thread::sleep_for(2ms);
   }
   REQUIRE(inbox.wait_for(kCount));
   reader.stop();
-  ::close(tx);
   const std::lock_guard lock(inbox.m);
   REQUIRE(inbox.payloads.size() == kCount);
   for (std::size_t i = 0; i < kCount; ++i) {
     REQUIRE(inbox.payloads[i].size() == 50 + i);
     CHECK(inbox.payloads[i].front() == static_cast<std::uint8_t>(i));
-    CHECK(inbox.from[i] == Endpoint{{127, 0, 0, 1}, tx_port});
+    CHECK(inbox.from[i] == Endpoint{{127, 0, 0, 1}, tx.port});
     CHECK(inbox.threads[i] != std::this_thread::get_id());
     CHECK(inbox.received_ns[i] > 0);  // the reader asks for receipt times
   }
 }
 
 TEST_CASE("a reader told to keep quiet sleeps, then hands on what came meanwhile, with receipts") {
-  std::uint16_t rx_port = 0, tx_port = 0;
-  const int rx = bound_socket(rx_port);
-  const int tx = bound_socket(tx_port);
+  LoopbackSocket rx, tx;
+  const std::uint16_t rx_port = rx.port;
   Inbox inbox;
   std::atomic<int> asked{0};
   std::atomic<bool> sent_all{false};
   // Quiet after the first read, then never again: 60 ms asked, kLongestQuiet (20 ms) slept. The
   // quiet begins once the five below are in the socket, however slow this machine is.
-  DatagramReader reader(rx, inbox.sink(), [&] {
+  DatagramReader reader(rx.release(), inbox.sink(), [&] {
     if (asked++ != 0) return std::chrono::nanoseconds(0);
     while (!sent_all.load()) std::this_thread::sleep_for(1ms);
     return std::chrono::nanoseconds(60ms);
@@ -122,14 +90,13 @@ TEST_CASE("a reader told to keep quiet sleeps, then hands on what came meanwhile
   // The kernel turns receive stamps on in deferred work; until then a datagram is stamped when
   // read.
   std::this_thread::sleep_for(50ms);
-  send_to(tx, rx_port, {0});
+  tx.send_to(rx_port, {0});
   REQUIRE(inbox.wait_for(1));
-  for (std::uint8_t i = 1; i <= 5; ++i) send_to(tx, rx_port, {i});
+  for (std::uint8_t i = 1; i <= 5; ++i) tx.send_to(rx_port, {i});
   const std::int64_t sent = realtime_now_ns();
   sent_all = true;
   REQUIRE(inbox.wait_for(6));
   reader.stop();
-  ::close(tx);
   const std::lock_guard lock(inbox.m);
   REQUIRE(inbox.payloads.size() == 6);
   for (std::size_t i = 1; i < 6; ++i) {
@@ -141,10 +108,9 @@ TEST_CASE("a reader told to keep quiet sleeps, then hands on what came meanwhile
 }
 
 TEST_CASE("stopping a reader blocked on a silent socket returns without waiting out its bound") {
-  std::uint16_t port = 0;
-  const int rx = bound_socket(port);
+  LoopbackSocket rx;
   Inbox inbox;
-  DatagramReader reader(rx, inbox.sink());
+  DatagramReader reader(rx.release(), inbox.sink());
   reader.start();
   std::this_thread::sleep_for(20ms);  // the thread is in its wait
   const auto t0 = std::chrono::steady_clock::now();
@@ -156,8 +122,8 @@ TEST_CASE("stopping a reader blocked on a silent socket returns without waiting 
 }
 
 TEST_CASE("a reader never started closes its socket on stop") {
-  std::uint16_t port = 0;
-  const int rx = bound_socket(port);
+  LoopbackSocket socket;
+  const int rx = socket.release();
   {
     Inbox inbox;
     DatagramReader reader(rx, inbox.sink());
