@@ -22,4 +22,5 @@ add_library(uavtrack_core STATIC
 )
 target_include_directories(uavtrack_core PUBLIC include)
 target_link_libraries(uavtrack_core PUBLIC Eigen3::Eigen Boost::headers)
+uavtrack_position_independent(uavtrack_core)
 uavtrack_warnings(uavtrack_core)

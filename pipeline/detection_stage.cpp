@@ -58,6 +58,7 @@ bool DetectionStage::keep(const core::ScanView& scan, bool run) {
 void DetectionStage::hold(bool on) { hold_ = on; }
 
 std::optional<detect::Detection> DetectionStage::detect(core::TimeNs t_ns) {
+  if (last_image_) detect::recycle(std::move(*last_image_), workspace_);
   last_image_ = image_of(run_scans_, t_ns, run_content());
   ++counters_.runs;
   auto d = detector_->detect(*last_image_);

@@ -66,6 +66,7 @@ class DetectionStage {
                            detect::RangeImageContent content = detect::RangeImageContent::pixels);
   // What a run builds: the pixels when the detector reads them or build_pixels asks for them.
   detect::RangeImageContent run_content() const;
+  // The image of the last run, until the next run (which reuses its buffers).
   const detect::RangeImage* last_image() const { return last_image_ ? &*last_image_ : nullptr; }
   detect::Detector& detector() { return *detector_; }
   // The tracker's static scene, for a detector that uses one.

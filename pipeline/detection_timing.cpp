@@ -48,15 +48,18 @@ DetectionTiming time_detection_runs(const std::vector<std::vector<core::Point>>&
     window.clear();
     for (std::size_t k = i + 1 - static_cast<std::size_t>(dc.integrate_scans); k <= i; ++k)
       window.insert(window.end(), scans[k].begin(), scans[k].end());
+    // Each build takes over the buffers of the one before, as the stage's runs do.
     t0 = Clock::now();
-    const detect::RangeImage img =
+    detect::RangeImage img =
         detect::build_range_image(window, dc.image, times[i], workspace, stage.run_content());
     image_total += ms_since(t0);
-    t0 = Clock::now();
-    detect::build_range_image(window, dc.image, times[i], workspace,
-                              detect::RangeImageContent::pixels);
-    pixels_total += ms_since(t0);
     r.points_per_image = static_cast<int>(img.points().size());
+    detect::recycle(std::move(img), workspace);
+    t0 = Clock::now();
+    detect::RangeImage with_pixels = detect::build_range_image(
+        window, dc.image, times[i], workspace, detect::RangeImageContent::pixels);
+    pixels_total += ms_since(t0);
+    detect::recycle(std::move(with_pixels), workspace);
     total += ms;
     own_total += own_ms;
     r.max_ms = std::max(r.max_ms, ms);

@@ -1,5 +1,6 @@
 #!/bin/sh
-# Builds the Debian package with CPack, installs it with dpkg, checks that the binary, unit,
+# Builds the Debian package with CPack, installs it with dpkg, checks that the binary (and the
+# OpenCV module it loads for the YOLO detector), unit,
 # configuration and LCM types jar land in their FHS places, that the service user exists and the
 # service is left disabled, rates the installed unit with systemd-analyze, then purges the package
 # (and the service user, when it did not exist before) so that the machine is left as it was.
@@ -55,6 +56,14 @@ check() {
 }
 jar=$(dpkg -L uavtrack | grep '^/usr/share/java/.*\.jar$' || true)
 check "binary /usr/bin/uavtrack runs" "/usr/bin/uavtrack --help"
+module=$(dpkg -L uavtrack | grep '/uavtrack/libuavtrack_opencv\.so$' || true)
+check "OpenCV module ${module:-missing}, and the binary itself starts without OpenCV" \
+  "test -n '$module' && ! ldd /usr/bin/uavtrack | grep -q libopencv"
+# A file that is no ONNX model: the module loads and OpenCV's importer names what is wrong.
+check "the installed binary loads its module for the YOLO detector" \
+  "/usr/bin/uavtrack replay /etc/uavtrack/uavtrack.yaml --config /etc/uavtrack/uavtrack.yaml \
+     --set detect.detector=yolo --set detect.yolo.model_path=/etc/uavtrack/uavtrack.yaml 2>&1 |
+   grep -q 'not an ONNX model'"
 check "unit $UNIT" "test -f $UNIT"
 check "configuration /etc/uavtrack/uavtrack.yaml, a conffile" \
   "dpkg-query -W -f='\${Conffiles}' uavtrack | grep -q /etc/uavtrack/uavtrack.yaml"

@@ -20,8 +20,10 @@ function(uavtrack_add_test name source)
   if(ARG_SERIAL)
     set(serial TRUE)
   endif()
+  # The OpenCV module is found in the build tree (tests live deeper than the executables).
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests
-                       PROPERTIES RUN_SERIAL ${serial})
+                       PROPERTIES RUN_SERIAL ${serial}
+                       ENVIRONMENT "UAVTRACK_MODULE_DIR=${PROJECT_BINARY_DIR}/lib/uavtrack")
 endfunction()
 
 add_subdirectory(core)

@@ -25,15 +25,15 @@ void on_png_error(png_structp png, png_const_charp message) {
 void on_png_warning(png_structp, png_const_charp) {}
 
 // The libpng calls, apart so that no C++ object with a destructor lives across setjmp.
-bool write_rows(png_structp png, png_infop info, std::FILE* file, const cv::Mat& image,
+bool write_rows(png_structp png, png_infop info, std::FILE* file, const detect::Picture& picture,
                 png_bytep* rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols),
-               static_cast<png_uint_32>(image.rows), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(picture.width()),
+               static_cast<png_uint_32>(picture.height()), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  png_set_bgr(png);  // our rows are BGR, as OpenCV keeps them
+  png_set_bgr(png);  // a picture's rows are BGR
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   return true;
@@ -41,9 +41,9 @@ bool write_rows(png_structp png, png_infop info, std::FILE* file, const cv::Mat&
 
 }  // namespace
 
-bool write_png(const std::string& path, const cv::Mat& image, std::string& error) {
-  if (image.type() != CV_8UC3 || image.empty()) {
-    error = path + ": expected a non-empty 8-bit, 3-channel image";
+bool write_png(const std::string& path, const detect::Picture& picture, std::string& error) {
+  if (picture.empty()) {
+    error = path + ": expected a non-empty picture";
     return false;
   }
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));
@@ -60,10 +60,11 @@ bool write_png(const std::string& path, const cv::Mat& image, std::string& error
     error = path + ": libpng could not start";
     return false;
   }
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
-  for (int r = 0; r < image.rows; ++r)
-    rows[static_cast<std::size_t>(r)] = const_cast<png_bytep>(image.ptr<png_byte>(r));
-  bool ok = write_rows(png, info, file.get(), image, rows.data());
+  std::vector<png_bytep> rows(static_cast<std::size_t>(picture.height()));
+  for (int r = 0; r < picture.height(); ++r)
+    rows[static_cast<std::size_t>(r)] =
+        const_cast<png_bytep>(reinterpret_cast<const png_byte*>(picture.row(r)));
+  bool ok = write_rows(png, info, file.get(), picture, rows.data());
   if (!ok) error = path + ": " + png_message;
   png_destroy_write_struct(&png, &info);
   if (ok && std::fflush(file.get()) != 0) {

@@ -22,7 +22,7 @@ std::int64_t cell_of(double v, double inv) {
 
 // The bounding box of the pixels of n points (position(k): the k-th); empty when none projects.
 template <typename Position>
-cv::Rect pixel_box(const RangeImage& image, std::size_t n, Position position) {
+PixelRect pixel_box(const RangeImage& image, std::size_t n, Position position) {
   int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3f p = position(k);
@@ -30,7 +30,7 @@ cv::Rect pixel_box(const RangeImage& image, std::size_t n, Position position) {
     if (!image.project(p.x(), p.y(), p.z(), u, v)) continue;
     u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
   }
-  return u1 >= u0 ? cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1) : cv::Rect();
+  return u1 >= u0 ? PixelRect{u0, v0, u1 - u0 + 1, v1 - v0 + 1} : PixelRect{};
 }
 
 // A track of sparse points as a detection at the image's time; its box: the pixels of its points.

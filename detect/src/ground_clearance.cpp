@@ -22,7 +22,7 @@ std::optional<double> clearance_above_ground(const RangeImage& image, const Dete
     const double dx = p.x - d.position.x(), dy = p.y - d.position.y();
     if (dx * dx + dy * dy > r2 || (lowest && p.z >= *lowest)) continue;
     int u = 0, v = 0;
-    if (image.project(p.x, p.y, p.z, u, v) && d.box.rect.contains(cv::Point(u, v))) continue;
+    if (image.project(p.x, p.y, p.z, u, v) && d.box.rect.contains(u, v)) continue;
     lowest = p.z;
   }
   if (!lowest || *lowest >= bottom) return std::nullopt;

@@ -137,12 +137,12 @@ void keep_best(std::int16_t* __restrict best, std::int8_t* __restrict offset,
 }
 
 // Fills the holes inside `target` from the non-hole pixels inside `window` (target within window).
-WindowFill fill_window(cv::Mat& image, const cv::Mat& holes, const cv::Rect& window,
-                       const cv::Rect& target, NearestFillWorkspace& ws) {
+WindowFill fill_window(Raster<std::uint8_t>& image, const Raster<std::uint8_t>& holes,
+                       const PixelRect& window, const PixelRect& target, NearestFillWorkspace& ws) {
   const int w = window.width;
   const int ty0 = target.y - window.y, ty1 = ty0 + target.height;
   const int tx0 = target.x - window.x, tx1 = tx0 + target.width;
-  const auto hole_row = [&](int y) { return holes.ptr<std::uint8_t>(window.y + y) + window.x; };
+  const auto hole_row = [&](int y) { return holes.row(window.y + y) + window.x; };
 
   // Column pass: per pixel of the target rows, the row of the nearest source in its column
   // (a downward and an upward sweep; of two equally near, the one above).
@@ -182,13 +182,13 @@ WindowFill fill_window(cv::Mat& image, const cv::Mat& holes, const cv::Rect& win
       keep_best(ws.best.data(), ws.offset.data(), g2 - dx, w, -dx);
       keep_best(ws.best.data(), ws.offset.data(), g2 + dx, w, dx);
     }
-    std::uint8_t* out = image.ptr<std::uint8_t>(window.y + y) + window.x;
+    std::uint8_t* out = image.row(window.y + y) + window.x;
     const auto take = [&](int x, int c) {
       const int r = row.source_row[c];
       const long long d2 =
           static_cast<long long>(x - c) * (x - c) + static_cast<long long>(y - r) * (y - r);
       result.worst_d2 = std::max(result.worst_d2, d2);
-      out[x] = image.ptr<std::uint8_t>(window.y + r)[window.x + c];
+      out[x] = image.row(window.y + r)[window.x + c];
     };
     ws.far_holes.clear();
     long long search_cost = 0;  // about g(x) steps per hole; the envelope a few per column
@@ -223,28 +223,29 @@ WindowFill fill_window(cv::Mat& image, const cv::Mat& holes, const cv::Rect& win
 }
 }  // namespace
 
-void fill_nearest(cv::Mat& image, const cv::Mat& holes, const cv::Rect& target,
-                  NearestFillWorkspace& ws) {
-  if (image.type() != CV_8UC1 || holes.type() != CV_8UC1 || image.size() != holes.size())
-    throw std::invalid_argument("fill_nearest: image and holes must be CV_8UC1 of one size");
-  if (image.rows >= kNoSource)
+void fill_nearest(Raster<std::uint8_t>& image, const Raster<std::uint8_t>& holes,
+                  const PixelRect& target, NearestFillWorkspace& ws) {
+  if (!image.same_size(holes))
+    throw std::invalid_argument("fill_nearest: image and holes must be of one size");
+  if (image.height() >= kNoSource)
     throw std::invalid_argument("fill_nearest: images of at most 16383 rows");
-  const cv::Rect all(0, 0, image.cols, image.rows);
-  const cv::Rect t = target & all;
+  const PixelRect all{0, 0, image.width(), image.height()};
+  const PixelRect t = target & all;
   if (t.empty()) return;
   // A pixel outside a window grown by m around the target lies at least m + 1 from every target
   // pixel: a source found within that distance is a nearest one.
   for (int margin = 2;; margin *= 2) {
-    const cv::Rect window =
-        cv::Rect(t.x - margin, t.y - margin, t.width + 2 * margin, t.height + 2 * margin) & all;
+    const PixelRect window =
+        PixelRect{t.x - margin, t.y - margin, t.width + 2 * margin, t.height + 2 * margin} & all;
     const WindowFill f = fill_window(image, holes, window, t, ws);
     if (window == all) return;
     if (f.complete && f.worst_d2 <= static_cast<long long>(margin + 1) * (margin + 1)) return;
   }
 }
 
-void fill_nearest(cv::Mat& image, const cv::Mat& holes, NearestFillWorkspace& ws) {
-  fill_nearest(image, holes, cv::Rect(0, 0, image.cols, image.rows), ws);
+void fill_nearest(Raster<std::uint8_t>& image, const Raster<std::uint8_t>& holes,
+                  NearestFillWorkspace& ws) {
+  fill_nearest(image, holes, PixelRect{0, 0, image.width(), image.height()}, ws);
 }
 
 }  // namespace uavtrack::detect

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "uavtrack/detect/polynomial_atan2.hpp"
@@ -59,15 +58,15 @@ std::array<std::uint8_t, 256> equalisation_lut(const std::array<int, 256>& hist)
 
 // Isolated dark specks: blobs of pixels darker than speck_threshold (the sky aside) of at most
 // speck_max_area pixels, inpainted from their nearest pixels outside every speck.
-void remove_specks(cv::Mat& image, const cv::Mat& classes, const RangeImageConfig& config,
-                   RangeImageWorkspace& ws) {
-  const int w = image.cols, h = image.rows;
-  ws.dark.create(h, w, CV_8UC1);
+void remove_specks(Raster<std::uint8_t>& image, const Raster<std::uint8_t>& classes,
+                   const RangeImageConfig& config, RangeImageWorkspace& ws) {
+  const int w = image.width(), h = image.height();
+  ws.dark.create(h, w);
   bool any_dark = false;
   for (int v = 0; v < h; ++v) {
-    const auto* px = image.ptr<std::uint8_t>(v);
-    const auto* cls = classes.ptr<std::uint8_t>(v);
-    auto* dark = ws.dark.ptr<std::uint8_t>(v);
+    const auto* px = image.row(v);
+    const auto* cls = classes.row(v);
+    auto* dark = ws.dark.row(v);
     for (int u = 0; u < w; ++u) {
       const bool d = px[u] < config.speck_threshold &&
                      cls[u] != static_cast<std::uint8_t>(PixelClass::no_return);
@@ -76,28 +75,8 @@ void remove_specks(cv::Mat& image, const cv::Mat& classes, const RangeImageConfi
     }
   }
   if (!any_dark) return;
-  const int n =
-      cv::connectedComponentsWithStats(ws.dark, ws.components, ws.stats, ws.centroids, 8, CV_32S);
-  ws.specks.create(h, w, CV_8UC1);
-  ws.specks.setTo(cv::Scalar(0));
-  ws.speck_labels.clear();
-  const auto box_of = [&](int label) {
-    const int* s = ws.stats.ptr<int>(label);
-    return cv::Rect(s[cv::CC_STAT_LEFT], s[cv::CC_STAT_TOP], s[cv::CC_STAT_WIDTH],
-                    s[cv::CC_STAT_HEIGHT]);
-  };
-  for (int label = 1; label < n; ++label) {
-    if (ws.stats.at<int>(label, cv::CC_STAT_AREA) > config.speck_max_area) continue;
-    ws.speck_labels.push_back(label);
-    const cv::Rect box = box_of(label);
-    for (int v = box.y; v < box.y + box.height; ++v) {
-      const auto* l = ws.components.ptr<int>(v);
-      auto* speck = ws.specks.ptr<std::uint8_t>(v);
-      for (int u = box.x; u < box.x + box.width; ++u)
-        if (l[u] == label) speck[u] = 255;
-    }
-  }
-  for (const int label : ws.speck_labels) fill_nearest(image, ws.specks, box_of(label), ws.fill);
+  find_small_blobs(ws.dark, config.speck_max_area, ws.specks);
+  for (const PixelRect& box : ws.specks.boxes) fill_nearest(image, ws.specks.mask, box, ws.fill);
 }
 }  // namespace
 
@@ -125,10 +104,8 @@ bool RangeImage::project(float x, float y, float z, int& u, int& v) const {
   return Grid(config_).pixel(x, y, z, u, v);
 }
 
-const cv::Mat& RangeImage::pixels(const cv::Mat& m) const {
-  if (!has_pixels_)
-    throw std::logic_error("range image: built without its pixels (RangeImageContent::points)");
-  return m;
+void RangeImage::throw_without_pixels() {
+  throw std::logic_error("range image: built without its pixels (RangeImageContent::points)");
 }
 
 std::pair<std::size_t, std::size_t> RangeImage::entries_of(std::size_t p0, std::size_t p1) const {
@@ -146,8 +123,8 @@ std::span<const std::uint32_t> RangeImage::points_in_pixel(int u, int v) const {
   return std::span<const std::uint32_t>(order_).subspan(first, last - first);
 }
 
-std::vector<std::uint32_t> RangeImage::points_in_box(const cv::Rect& box) const {
-  const cv::Rect r = box & cv::Rect(0, 0, width(), height());
+std::vector<std::uint32_t> RangeImage::points_in_box(const PixelRect& box) const {
+  const PixelRect r = box & PixelRect{0, 0, width(), height()};
   std::vector<std::uint32_t> out;
   for (int v = r.y; v < r.y + r.height; ++v) {
     const std::size_t row = static_cast<std::size_t>(v) * static_cast<std::size_t>(width());
@@ -158,6 +135,8 @@ std::vector<std::uint32_t> RangeImage::points_in_box(const cv::Rect& box) const 
   }
   return out;
 }
+
+void recycle(RangeImage&& done, RangeImageWorkspace& ws) { ws.spare = std::move(done); }
 
 RangeImage build_range_image(std::span<const core::Point> points, const RangeImageConfig& config,
                              core::TimeNs t_ns) {
@@ -202,6 +181,11 @@ RangeImage build_range_image(std::span<const core::Point> points, std::span<cons
   if (pixel.size() != points.size())
     throw std::invalid_argument("range image: one projected pixel per point expected");
   RangeImage img;
+  if (ws.spare) {
+    img = std::move(*ws.spare);
+    ws.spare.reset();
+    img.points_.clear();
+  }
   img.config_ = config;
   img.t_ns = t_ns;
   img.has_pixels_ = content == RangeImageContent::pixels;
@@ -284,10 +268,10 @@ RangeImage build_range_image(std::span<const core::Point> points, std::span<cons
 
   // Per pixel: class, nearest range, value wd * distance' + wi * intensity' (near and bright are
   // light), and the histogram of the lit values.
-  img.classes_.create(h, w, CV_8UC1);
-  img.range_.create(h, w, CV_32FC1);
-  img.image_.create(h, w, CV_8UC1);
-  ws.unscanned.create(h, w, CV_8UC1);
+  img.classes_.create(h, w);
+  img.range_.create(h, w);
+  img.image_.create(h, w);
+  ws.unscanned.create(h, w);
   const double wsum = config.distance_weight + config.intensity_weight;
   const double wd = config.distance_weight / wsum, wi = config.intensity_weight / wsum;
   const auto empty_value = static_cast<std::uint8_t>(config.no_return_value);
@@ -295,10 +279,10 @@ RangeImage build_range_image(std::span<const core::Point> points, std::span<cons
   bool any_unscanned = false;
   for (int v = 0; v < h; ++v) {
     const Cell* row = cells.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
-    auto* cls = img.classes_.ptr<std::uint8_t>(v);
-    auto* rng = img.range_.ptr<float>(v);
-    auto* px = img.image_.ptr<std::uint8_t>(v);
-    auto* unscanned = ws.unscanned.ptr<std::uint8_t>(v);
+    auto* cls = img.classes_.row(v);
+    auto* rng = img.range_.row(v);
+    auto* px = img.image_.row(v);
+    auto* unscanned = ws.unscanned.row(v);
     for (int u = 0; u < w; ++u) {
       const Cell& c = row[u];
       unscanned[u] = 0;
@@ -327,8 +311,8 @@ RangeImage build_range_image(std::span<const core::Point> points, std::span<cons
   if (config.equalize) {
     const std::array<std::uint8_t, 256> lut = equalisation_lut(hist);
     for (int v = 0; v < h; ++v) {
-      const auto* cls = img.classes_.ptr<std::uint8_t>(v);
-      auto* px = img.image_.ptr<std::uint8_t>(v);
+      const auto* cls = img.classes_.row(v);
+      auto* px = img.image_.row(v);
       for (int u = 0; u < w; ++u)
         if (cls[u] == static_cast<std::uint8_t>(PixelClass::lit)) px[u] = lut[px[u]];
     }

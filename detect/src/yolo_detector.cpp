@@ -65,9 +65,18 @@ std::vector<Box> YoloDetector::boxes(const cv::Mat& image) {
   out.reserve(kept.size());
   for (const auto& c : kept) {
     const cv::Rect rect = to_image_rect(c.box, lb);
-    if (!rect.empty()) out.push_back({rect, c.score, c.class_id});
+    if (!rect.empty())
+      out.push_back({PixelRect{rect.x, rect.y, rect.width, rect.height}, c.score, c.class_id});
   }
   return out;
+}
+
+std::vector<Box> YoloDetector::boxes(const Raster<std::uint8_t>& image) {
+  if (image.empty()) return {};
+  // A header over the image's pixels: nothing is copied, and the network only reads them.
+  const cv::Mat pixels(image.height(), image.width(), CV_8UC1,
+                       const_cast<std::uint8_t*>(image.data()));
+  return boxes(pixels);
 }
 
 std::optional<Detection> YoloDetector::detect(const RangeImage& image) {

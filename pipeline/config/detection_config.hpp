@@ -3,10 +3,11 @@
 
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "daemon_config.hpp"
 #include "detection_stage.hpp"
-#include "uavtrack/detect/yolo_detector.hpp"
+#include "opencv_module_loader.hpp"
 
 namespace uavtrack::config {
 
@@ -28,12 +29,22 @@ inline pipeline::DetectionStageConfig detection_config(const DaemonConfig& c) {
     // The same height above the ground as the built-in detector asks for.
     const detect::GroundClearanceConfig ground{c.detect.builtin.min_clearance_m,
                                                c.detect.builtin.ground_search_m};
-    auto loaded = std::make_shared<detect::YoloDetectorLoad>(
-        detect::make_yolo_detector(yolo, cluster, size, ground));
+    std::string error;
+    const detect::OpenCvModule* opencv = opencv_module(error);
+    if (!opencv) {
+      d.detector_error = "detect.detector yolo: " + error;
+      d.make_detector = [error]() -> std::unique_ptr<detect::Detector> {
+        throw std::runtime_error(error);
+      };
+      return d;
+    }
+    const auto make = opencv->make_yolo_detector;
+    auto loaded = std::make_shared<detect::DetectorLoad>(make(yolo, cluster, size, ground));
     d.detector_error = loaded->error;
-    d.make_detector = [loaded, yolo, cluster, size, ground]() -> std::unique_ptr<detect::Detector> {
+    d.make_detector = [loaded, make, yolo, cluster, size,
+                       ground]() -> std::unique_ptr<detect::Detector> {
       if (loaded->detector) return std::move(loaded->detector);
-      detect::YoloDetectorLoad again = detect::make_yolo_detector(yolo, cluster, size, ground);
+      detect::DetectorLoad again = make(yolo, cluster, size, ground);
       if (!again.detector) throw std::runtime_error(again.error);
       return std::move(again.detector);
     };

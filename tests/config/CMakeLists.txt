@@ -16,3 +16,8 @@ uavtrack_add_test(config_lcm_url test_lcm_url.cpp LIBS uavtrack_config)
 uavtrack_add_test(config_log_throttle test_log_throttle.cpp LIBS uavtrack_config)
 uavtrack_add_test(service_udp_sockets test_udp_sockets.cpp LIBS uavtrack_service)
 uavtrack_add_test(config_json_output test_json_output.cpp LIBS uavtrack_config_cli)
+
+uavtrack_add_test(config_opencv_module_loader test_opencv_module_loader.cpp
+                  LIBS uavtrack_opencv_loader)
+target_compile_definitions(config_opencv_module_loader PRIVATE
+                           UAVTRACK_VERSION="${PROJECT_VERSION}")

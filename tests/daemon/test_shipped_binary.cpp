@@ -26,6 +26,18 @@ TEST_CASE("uavtrack has no bench subcommand and does not replace operator new") 
   CHECK(bench_symbols.text.find(" T operator new(unsigned long)") != std::string::npos);
 }
 
+TEST_CASE("uavtrack and uavtrack-bench start without OpenCV, which their module brings") {
+  // OpenCV and the libraries it pulls in were two thirds of the process start; what needs it
+  // (the YOLO detector, the detect command's pictures) loads libuavtrack_opencv.so.
+  for (const std::string binary : {UAVTRACK_BINARY, UAVTRACK_BENCH_BINARY}) {
+    const Output libraries = run("ldd " + binary);
+    INFO(binary);
+    REQUIRE(libraries.exit_code == 0);
+    CHECK(libraries.text.find("libc.so") != std::string::npos);
+    CHECK(libraries.text.find("libopencv") == std::string::npos);
+  }
+}
+
 TEST_CASE("uavtrack-bench runs the tracker benchmark and counts allocations") {
   const Output r =
       run(std::string(UAVTRACK_BENCH_BINARY) + " tracker --scans 10 --reference-scans 5 --json -");

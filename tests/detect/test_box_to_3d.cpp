@@ -35,7 +35,7 @@ TEST_CASE("the box's nearest cluster that fits the UAV is the detection") {
   detect::Box box;
   int u = 0, v = 0;
   REQUIRE(img.project(10.0F, 0.0F, 0.0F, u, v));
-  box.rect = cv::Rect(u - 20, v - 20, 40, 40);
+  box.rect = detect::PixelRect{u - 20, v - 20, 40, 40};
   box.score = 0.9F;
   const auto d = detect::box_to_detection(img, box, {}, {});
   REQUIRE(d);

@@ -39,7 +39,7 @@ Detection cube_detection(const RangeImage& image, const Eigen::Vector3d& c, doub
     u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
   }
   REQUIRE(u1 >= u0);
-  d.box.rect = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  d.box.rect = detect::PixelRect{u0, v0, u1 - u0 + 1, v1 - v0 + 1};
   return d;
 }
 }  // namespace

@@ -9,6 +9,7 @@
 #include "png_file.hpp"
 #include "temp_dir.hpp"
 
+namespace detect = uavtrack::detect;
 using uavtrack::detect_cli::write_png;
 
 namespace {
@@ -33,10 +34,10 @@ Decoded read_png(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("a BGR image is written as an RGB PNG of the same size and pixels") {
+TEST_CASE("a BGR picture is written as an RGB PNG of the same size and pixels") {
   const TempDir dir("png-file");
-  cv::Mat bgr(3, 5, CV_8UC3, cv::Scalar(10, 20, 30));
-  bgr.at<cv::Vec3b>(2, 4) = cv::Vec3b(255, 0, 7);
+  detect::Picture bgr(3, 5, detect::Bgr{10, 20, 30});
+  bgr.at(2, 4) = detect::Bgr{255, 0, 7};
   const std::string path = dir.file("image.png");
   std::string error;
   REQUIRE(write_png(path, bgr, error));
@@ -52,11 +53,11 @@ TEST_CASE("a BGR image is written as an RGB PNG of the same size and pixels") {
   CHECK(d.rgb[last + 2] == 255);
 }
 
-TEST_CASE("an image of the wrong type or an unwritable path is refused with the reason") {
+TEST_CASE("an empty picture or an unwritable path is refused with the reason") {
   const TempDir dir("png-file");
   std::string error;
-  CHECK_FALSE(write_png(dir.file("grey.png"), cv::Mat(2, 2, CV_8UC1), error));
-  CHECK(error.find("3-channel") != std::string::npos);
-  CHECK_FALSE(write_png(dir.file("no/such/dir/x.png"), cv::Mat(2, 2, CV_8UC3), error));
+  CHECK_FALSE(write_png(dir.file("empty.png"), detect::Picture(), error));
+  CHECK(error.find("non-empty picture") != std::string::npos);
+  CHECK_FALSE(write_png(dir.file("no/such/dir/x.png"), detect::Picture(2, 2), error));
   CHECK(error.find("No such file") != std::string::npos);
 }

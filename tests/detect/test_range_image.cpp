@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <opencv2/core.hpp>
 #include <random>
 #include <stdexcept>
 
@@ -51,12 +50,12 @@ TEST_CASE("points beyond the range are left out and mark their direction as back
   REQUIRE(img.points().size() == 1);
   int u = 0, v = 0;
   REQUIRE(img.project(10.0F, 0.0F, 0.0F, u, v));
-  CHECK(img.classes().at<std::uint8_t>(v, u) == static_cast<std::uint8_t>(PixelClass::lit));
-  CHECK(img.range().at<float>(v, u) == Approx(10.0F));
+  CHECK(img.classes().at(v, u) == static_cast<std::uint8_t>(PixelClass::lit));
+  CHECK(img.range().at(v, u) == Approx(10.0F));
   REQUIRE(img.points_in_pixel(u, v).size() == 1);
   int u2 = 0, v2 = 0;
   REQUIRE(img.project(50.0F, 0.0F, 0.5F, u2, v2));
-  CHECK(img.classes().at<std::uint8_t>(v2, u2) == static_cast<std::uint8_t>(PixelClass::no_return));
+  CHECK(img.classes().at(v2, u2) == static_cast<std::uint8_t>(PixelClass::no_return));
 }
 
 TEST_CASE("pixel value weighs normalised distance and intensity as configured") {
@@ -67,12 +66,12 @@ TEST_CASE("pixel value weighs normalised distance and intensity as configured") 
   const auto img = detect::build_range_image(pts, c);
   int u = 0, v = 0;
   REQUIRE(img.project(10.0F, 0.0F, 0.0F, u, v));
-  CHECK(img.image().at<std::uint8_t>(v, u) == 255);
+  CHECK(img.image().at(v, u) == 255);
   c.distance_weight = 1.0;
   c.intensity_weight = 0.0;
   const auto by_distance = detect::build_range_image(pts, c);
   // 10 m of 40 m: distance' = 1 - 0.25.
-  CHECK(by_distance.image().at<std::uint8_t>(v, u) == 191);
+  CHECK(by_distance.image().at(v, u) == 191);
 }
 
 TEST_CASE("no-return points take the direction between their neighbours, unscanned stays apart") {
@@ -91,15 +90,15 @@ TEST_CASE("no-return points take the direction between their neighbours, unscann
   int u = 0, v = 0;
   const core::Point mid = at(1.0, 10.0);  // between the two returns
   REQUIRE(img.project(mid.x, mid.y, mid.z, u, v));
-  CHECK(img.classes().at<std::uint8_t>(v, u) == static_cast<std::uint8_t>(PixelClass::no_return));
-  CHECK(img.image().at<std::uint8_t>(v, u) == c.no_return_value);
+  CHECK(img.classes().at(v, u) == static_cast<std::uint8_t>(PixelClass::no_return));
+  CHECK(img.image().at(v, u) == c.no_return_value);
   // Far from any ray: unscanned, filled from the nearest scanned pixel.
-  CHECK(img.classes().at<std::uint8_t>(0, 0) == static_cast<std::uint8_t>(PixelClass::unscanned));
+  CHECK(img.classes().at(0, 0) == static_cast<std::uint8_t>(PixelClass::unscanned));
 
   // Neighbours too far apart (a jump across the pattern): the zeros get no direction.
   std::vector<core::Point> jump{at(30.0, 10.0), point(0, 0, 0), at(-30.0, 10.0)};
   const auto img2 = detect::build_range_image(jump, c);
-  CHECK(img2.classes().at<std::uint8_t>(v, u) == static_cast<std::uint8_t>(PixelClass::unscanned));
+  CHECK(img2.classes().at(v, u) == static_cast<std::uint8_t>(PixelClass::unscanned));
 }
 
 TEST_CASE("interleaved laser lines: the stride pairs each zero with its own line") {
@@ -119,7 +118,7 @@ TEST_CASE("interleaved laser lines: the stride pairs each zero with its own line
   const auto img = detect::build_range_image(pts, c);
   int u = 0, v = 0;
   REQUIRE(img.project(at(1.5, 5.5).x, at(1.5, 5.5).y, at(1.5, 5.5).z, u, v));
-  CHECK(img.classes().at<std::uint8_t>(v, u) == static_cast<std::uint8_t>(PixelClass::no_return));
+  CHECK(img.classes().at(v, u) == static_cast<std::uint8_t>(PixelClass::no_return));
 }
 
 TEST_CASE("points_in_box returns the indices of the points in the box, clipped to the image") {
@@ -129,10 +128,10 @@ TEST_CASE("points_in_box returns the indices of the points in the box, clipped t
   const auto img = detect::build_range_image(pts, small_config());
   int u = 0, v = 0;
   REQUIRE(img.project(10.0F, 0.0F, 0.0F, u, v));
-  const auto inside = img.points_in_box(cv::Rect(u - 1, v - 1, 3, 3));
+  const auto inside = img.points_in_box(detect::PixelRect{u - 1, v - 1, 3, 3});
   CHECK(inside.size() == 10);
-  CHECK(img.points_in_box(cv::Rect(-100, -100, 1000, 1000)).size() == 11);
-  CHECK(img.points_in_box(cv::Rect(500, 500, 3, 3)).empty());
+  CHECK(img.points_in_box(detect::PixelRect{-100, -100, 1000, 1000}).size() == 11);
+  CHECK(img.points_in_box(detect::PixelRect{500, 500, 3, 3}).empty());
 }
 
 TEST_CASE("a pixel's points and a box's come in input order, pixel by pixel along the rows") {
@@ -151,7 +150,8 @@ TEST_CASE("a pixel's points and a box's come in input order, pixel by pixel alon
   CHECK(std::vector<std::uint32_t>(second.begin(), second.end()) ==
         std::vector<std::uint32_t>{1, 4});
   CHECK(img.points_in_pixel(u + 1, v).empty());
-  CHECK(img.points_in_box(cv::Rect(u, v, 3, 2)) == std::vector<std::uint32_t>{0, 2, 1, 4, 3});
+  CHECK(img.points_in_box(detect::PixelRect{u, v, 3, 2}) ==
+        std::vector<std::uint32_t>{0, 2, 1, 4, 3});
 }
 
 TEST_CASE("an image built without its pixels has the same points per pixel and box") {
@@ -180,13 +180,14 @@ TEST_CASE("an image built without its pixels has the same points per pixel and b
       listed += a.size();
     }
   CHECK(listed == full.points().size());
-  for (const cv::Rect box :
-       {cv::Rect(3, 2, 10, 7), cv::Rect(-5, -5, 200, 200), cv::Rect(79, 19, 1, 1)})
+  for (const detect::PixelRect box :
+       {detect::PixelRect{3, 2, 10, 7}, detect::PixelRect{-5, -5, 200, 200},
+        detect::PixelRect{79, 19, 1, 1}})
     CHECK(full.points_in_box(box) == bare.points_in_box(box));
   // The same workspace builds the pixels again after a build without them.
   const auto again = detect::build_range_image(pts, c, 0, ws, detect::RangeImageContent::pixels);
-  CHECK(cv::countNonZero(again.image() != full.image()) == 0);
-  CHECK(cv::countNonZero(again.classes() != full.classes()) == 0);
+  CHECK(again.image() == full.image());
+  CHECK(again.classes() == full.classes());
 }
 
 TEST_CASE("range image configuration errors name the parameter") {

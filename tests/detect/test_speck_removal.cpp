@@ -40,17 +40,17 @@ detect::RangeImageConfig config() {
 TEST_CASE("a one-pixel dark speck takes its neighbours' value") {
   const auto img =
       detect::build_range_image(wall([](int u, int v) { return u == 10 && v == 10; }), config());
-  CHECK(img.image().at<std::uint8_t>(10, 10) == 250);
-  CHECK(img.image().at<std::uint8_t>(5, 5) == 250);
+  CHECK(img.image().at(10, 10) == 250);
+  CHECK(img.image().at(5, 5) == 250);
 }
 
 TEST_CASE("a dark area larger than the speck size is kept") {
   const auto img = detect::build_range_image(
       wall([](int u, int v) { return u >= 20 && u < 26 && v >= 5 && v < 11; }), config());
-  CHECK(img.image().at<std::uint8_t>(7, 22) == 0);
+  CHECK(img.image().at(7, 22) == 0);
   auto c = config();
   c.speck_max_area = 0;  // off
   const auto kept =
       detect::build_range_image(wall([](int u, int v) { return u == 10 && v == 10; }), c);
-  CHECK(kept.image().at<std::uint8_t>(10, 10) == 0);
+  CHECK(kept.image().at(10, 10) == 0);
 }

@@ -56,6 +56,13 @@ std::vector<core::Point> scene() {
   return pts;
 }
 
+// The range image's pixels as OpenCV sees them (a header, no copy), and a rect as the boxes hold
+// it.
+cv::Mat as_mat(const Raster<std::uint8_t>& image) {
+  return {image.height(), image.width(), CV_8UC1, const_cast<std::uint8_t*>(image.data())};
+}
+PixelRect as_pixels(const cv::Rect& r) { return {r.x, r.y, r.width, r.height}; }
+
 // The pixels of the UAV's points in the image, grown by 3 pixels on each side.
 cv::Rect uav_rect(const RangeImage& image) {
   int u0 = image.width(), v0 = image.height(), u1 = -1, v1 = -1;
@@ -136,7 +143,7 @@ TEST_CASE("a model with YOLOv5's output layout gives its box in image pixels and
   TempDir dir("yolo-detector");
   const auto pts = scene();
   const RangeImage image = build_range_image(pts, RangeImageConfig{}, kImageTime);
-  const Letterbox lb = make_letterbox(image.image().size(), {kInputWidth, kInputHeight});
+  const Letterbox lb = make_letterbox(as_mat(image.image()).size(), {kInputWidth, kInputHeight});
   REQUIRE(lb.scale == Approx(0.5));
 
   const cv::Rect uav = uav_rect(image);
@@ -162,16 +169,17 @@ TEST_CASE("a model with YOLOv5's output layout gives its box in image pixels and
   const auto boxes = yolo.boxes(image.image());
   REQUIRE(boxes.size() == 2);
   // Row 4: its score proves the network ran on the letterboxed, 1/255-scaled blue channel.
-  CHECK(boxes[0].rect == wall);
-  CHECK(boxes[0].score == Approx(0.86 + blob_channel_mean(image.image(), 3, 2)).margin(2e-3));
+  CHECK(boxes[0].rect == as_pixels(wall));
+  CHECK(boxes[0].score ==
+        Approx(0.86 + blob_channel_mean(as_mat(image.image()), 3, 2)).margin(2e-3));
   CHECK(boxes[0].class_id == kUavClass);
-  CHECK(boxes[1].rect == uav);
+  CHECK(boxes[1].rect == as_pixels(uav));
   CHECK(boxes[1].score == Approx(0.855));
 
   // The wall box holds no UAV-sized cluster, so the start comes from the UAV's box.
   const auto d = yolo.detect(image);
   REQUIRE(d);
-  CHECK(d->box.rect == uav);
+  CHECK(d->box.rect == as_pixels(uav));
   CHECK(d->score == Approx(0.855));
   CHECK(d->cluster_points == kUavPoints);
   CHECK((d->position - kUavCentre).norm() < 1e-3);
@@ -183,7 +191,7 @@ TEST_CASE("a one-channel model is given the grey range image as it is") {
   TempDir dir("yolo-detector-grey");
   const auto pts = scene();
   const RangeImage image = build_range_image(pts, RangeImageConfig{}, kImageTime);
-  const Letterbox lb = make_letterbox(image.image().size(), {kInputWidth, kInputHeight});
+  const Letterbox lb = make_letterbox(as_mat(image.image()).size(), {kInputWidth, kInputHeight});
   const cv::Rect uav = uav_rect(image);
   const std::vector<std::vector<float>> table = {values({to_input(uav, lb), 0.5F, {0, 1, 0}})};
   auto load = make_yolo_detector(config_for(write_model(dir, "grey.onnx", table, 0, 1), 1),
@@ -192,7 +200,8 @@ TEST_CASE("a one-channel model is given the grey range image as it is") {
   REQUIRE(load.detector);
   const auto boxes = load.detector->boxes(image.image());
   REQUIRE(boxes.size() == 1);
-  CHECK(boxes[0].score == Approx(0.5 + blob_channel_mean(image.image(), 1, 0)).margin(2e-3));
+  CHECK(boxes[0].score ==
+        Approx(0.5 + blob_channel_mean(as_mat(image.image()), 1, 0)).margin(2e-3));
   const auto d = load.detector->detect(image);
   REQUIRE(d);
   CHECK((d->position - kUavCentre).norm() < 1e-3);
@@ -255,7 +264,7 @@ TEST_CASE("a box on a UAV-sized object standing low over the floor gives no star
       pts.push_back({static_cast<float>(kUavCentre.x() + 0.1 * i),
                      static_cast<float>(kUavCentre.y() + 0.1 * j), 0.1F, 50, 0, kImageTime});
   const RangeImage image = build_range_image(pts, RangeImageConfig{}, kImageTime);
-  const Letterbox lb = make_letterbox(image.image().size(), {kInputWidth, kInputHeight});
+  const Letterbox lb = make_letterbox(as_mat(image.image()).size(), {kInputWidth, kInputHeight});
   const std::vector<std::vector<float>> table = {
       values({to_input(uav_rect(image), lb), 0.95F, {0.05F, 0.9F, 0.05F}})};
   const std::string model = write_model(dir, "ground.onnx", table);

@@ -11,10 +11,11 @@ if(_uavtrack_onnx_missing)
                       "(scripts/install-deps.sh)")
 endif()
 
-foreach(unit yolo_config yolo_decode yolo_letterbox)
-  uavtrack_add_test(detect_${unit} test_${unit}.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_yolo_config test_yolo_config.cpp LIBS uavtrack_detect)
+foreach(unit yolo_decode yolo_letterbox)
+  uavtrack_add_test(detect_${unit} test_${unit}.cpp LIBS uavtrack_detect_opencv)
 endforeach()
-uavtrack_add_test(detect_yolo_detector test_yolo_detector.cpp LIBS uavtrack_detect)
+uavtrack_add_test(detect_yolo_detector test_yolo_detector.cpp LIBS uavtrack_detect_opencv)
 target_compile_definitions(detect_yolo_detector PRIVATE
   UAVTRACK_DEBIAN_PYTHON="${UAVTRACK_DEBIAN_PYTHON}"
   UAVTRACK_YOLO_MODEL_SCRIPT="${CMAKE_CURRENT_LIST_DIR}/make_yolo_plumbing_model.py")

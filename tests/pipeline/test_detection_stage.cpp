@@ -2,10 +2,10 @@
 // finds what it finds with them; a detector that reads pixels, or build_pixels, gets them; a run
 // reuses the pixels earlier runs projected and builds the image of all its points.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <deque>
 #include <memory>
-#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
 
@@ -22,7 +22,9 @@ class PixelReader final : public detect::Detector {
  public:
   explicit PixelReader(int& lit) : lit_(lit) {}
   std::optional<detect::Detection> detect(const detect::RangeImage& image) override {
-    lit_ = cv::countNonZero(image.image());
+    const detect::Raster<std::uint8_t>& px = image.image();
+    lit_ = static_cast<int>(
+        std::count_if(px.data(), px.data() + px.size(), [](std::uint8_t v) { return v != 0; }));
     return std::nullopt;
   }
   std::string_view name() const override { return "pixel reader"; }
@@ -114,9 +116,9 @@ TEST_CASE(
         REQUIRE(run.points()[k].x == alone.points()[k].x);
         REQUIRE(run.points()[k].t_ns == alone.points()[k].t_ns);
       }
-      const cv::Rect whole(0, 0, run.width(), run.height());
+      const detect::PixelRect whole{0, 0, run.width(), run.height()};
       REQUIRE(run.points_in_box(whole) == alone.points_in_box(whole));
-      if (pixels) REQUIRE(cv::countNonZero(run.image() != alone.image()) == 0);
+      if (pixels) REQUIRE(run.image() == alone.image());
       ++compared;
     }
     CHECK(compared == 10);

@@ -8,8 +8,10 @@
 // pixel outside it can be nearer; cost is about linear in the window's area.
 
 #include <cstdint>
-#include <opencv2/core/mat.hpp>
 #include <vector>
+
+#include "uavtrack/detect/pixel_rect.hpp"
+#include "uavtrack/detect/raster.hpp"
 
 namespace uavtrack::detect {
 
@@ -25,12 +27,13 @@ struct NearestFillWorkspace {
   std::vector<long long> envelope_height;  // ... and their g^2 + c^2
 };
 
-// image and holes: CV_8UC1 of the same size; holes is non-zero where a pixel is to be filled.
-// Fills the holes inside `target` (clipped to the image); pixels outside it keep their value.
-// Holes stay as they are when the image has no pixel that is not a hole.
-void fill_nearest(cv::Mat& image, const cv::Mat& holes, const cv::Rect& target,
-                  NearestFillWorkspace& workspace);
+// image and holes: of the same size; holes is non-zero where a pixel is to be filled. Fills the
+// holes inside `target` (clipped to the image); pixels outside it keep their value. Holes stay as
+// they are when the image has no pixel that is not a hole.
+void fill_nearest(Raster<std::uint8_t>& image, const Raster<std::uint8_t>& holes,
+                  const PixelRect& target, NearestFillWorkspace& workspace);
 // The same over the whole image.
-void fill_nearest(cv::Mat& image, const cv::Mat& holes, NearestFillWorkspace& workspace);
+void fill_nearest(Raster<std::uint8_t>& image, const Raster<std::uint8_t>& holes,
+                  NearestFillWorkspace& workspace);
 
 }  // namespace uavtrack::detect

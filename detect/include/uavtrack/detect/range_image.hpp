@@ -4,7 +4,7 @@
 // (reflectivity); the points behind every pixel stay reachable, so a box maps back to 3D.
 
 #include <cstdint>
-#include <opencv2/core/mat.hpp>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -13,6 +13,9 @@
 #include "uavtrack/core/point.hpp"
 #include "uavtrack/detect/box.hpp"
 #include "uavtrack/detect/nearest_fill.hpp"
+#include "uavtrack/detect/pixel_rect.hpp"
+#include "uavtrack/detect/raster.hpp"
+#include "uavtrack/detect/small_blobs.hpp"
 #include "uavtrack/detect/stable_pixel_sort.hpp"
 
 namespace uavtrack::detect {
@@ -62,17 +65,17 @@ class RangeImage {
   // Built with RangeImageContent::pixels; image(), classes() and range() throw std::logic_error
   // on an image built without them.
   bool has_pixels() const { return has_pixels_; }
-  // The final 8-bit image (CV_8UC1): what a detector looks at.
-  const cv::Mat& image() const { return pixels(image_); }
-  // Per pixel: PixelClass (CV_8UC1), and the nearest range in metres (CV_32FC1, 0 when none).
-  const cv::Mat& classes() const { return pixels(classes_); }
-  const cv::Mat& range() const { return pixels(range_); }
+  // The final 8-bit image: what a detector looks at.
+  const Raster<std::uint8_t>& image() const { return pixels(image_); }
+  // Per pixel: its PixelClass, and the nearest range in metres (0 when none).
+  const Raster<std::uint8_t>& classes() const { return pixels(classes_); }
+  const Raster<float>& range() const { return pixels(range_); }
 
   // The integrated points that were projected (within max_range_m), in input order.
   std::span<const core::Point> points() const { return points_; }
   // Indices into points() of the returns that fell into one pixel, or into a box (clipped).
   std::span<const std::uint32_t> points_in_pixel(int u, int v) const;
-  std::vector<std::uint32_t> points_in_box(const cv::Rect& box) const;
+  std::vector<std::uint32_t> points_in_box(const PixelRect& box) const;
 
   // Pixel of a direction (azimuth atan2(y, x), elevation atan2(z, hypot(x, y))); false outside.
   bool project(float x, float y, float z, int& u, int& v) const;
@@ -83,13 +86,19 @@ class RangeImage {
   friend RangeImage build_range_image(std::span<const core::Point>, std::span<const int>,
                                       const RangeImageConfig&, core::TimeNs, RangeImageWorkspace&,
                                       RangeImageContent);
-  const cv::Mat& pixels(const cv::Mat& m) const;
+  template <class T>
+  const Raster<T>& pixels(const Raster<T>& m) const {
+    if (!has_pixels_) throw_without_pixels();
+    return m;
+  }
+  [[noreturn]] static void throw_without_pixels();
   // The entries [first, last) of the pixels p0 <= p < p1 (row-major pixel numbers).
   std::pair<std::size_t, std::size_t> entries_of(std::size_t p0, std::size_t p1) const;
 
   RangeImageConfig config_;
   bool has_pixels_ = false;
-  cv::Mat image_, classes_, range_;
+  Raster<std::uint8_t> image_, classes_;
+  Raster<float> range_;
   std::vector<core::Point> points_;
   // One entry per point of points_, sorted by pixel and within a pixel in input order: the
   // point's pixel (row-major) and its index into points_. Sized by the points, not the pixels.
@@ -111,10 +120,16 @@ struct RangeImageWorkspace {
   std::vector<int> pixel;                     // per input point: its pixel (project_points)
   std::vector<std::uint32_t> pixel_of_point;  // per point of the image: its pixel, to sort by
   StablePixelSortWorkspace pixel_sort;
-  std::vector<int> speck_labels;
-  cv::Mat unscanned, dark, components, stats, centroids, specks;
+  Raster<std::uint8_t> unscanned, dark;
+  SmallBlobs specks;
+  // An image done with (recycle()): the next build takes over its buffers, so that it allocates
+  // (and page-faults) no per-point or per-pixel result buffers either.
+  std::optional<RangeImage> spare;
   NearestFillWorkspace fill;
 };
+
+// Hands an image no longer read to the workspace, whose next build reuses its buffers.
+void recycle(RangeImage&& done, RangeImageWorkspace& workspace);
 
 // Builds the image from the integrated points (the paper: 30 scans). (0,0,0) returns mark fired
 // directions without a return; see detect/README.md for how their direction is recovered.

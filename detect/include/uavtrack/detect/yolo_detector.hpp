@@ -34,6 +34,7 @@ class YoloDetector final : public Detector {
   // The network's boxes for class_id after NMS, in pixels of `image` (CV_8UC1), best first:
   // what detect() tries in turn, and what a picture of the detection shows.
   std::vector<Box> boxes(const cv::Mat& image);
+  std::vector<Box> boxes(const Raster<std::uint8_t>& image);
 
   const YoloConfig& config() const { return config_; }
   // Runs where the network failed (an OpenCV error, an output of the wrong layout): counted,
