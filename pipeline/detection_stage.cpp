@@ -81,9 +81,11 @@ detect::RangeImage DetectionStage::image_of(std::span<KeptScan* const> scans, co
   std::size_t n = 0;
   for (const KeptScan* s : scans) n += s->points.size();
   all_.clear();
-  all_.reserve(n);
   all_pixels_.clear();
-  all_pixels_.reserve(n);
+  if (all_.capacity() < n) {  // headroom: images vary in size, and a megabyte moved faults anew
+    all_.reserve(n + n / 4);
+    all_pixels_.reserve(n + n / 4);
+  }
   for (KeptScan* s : scans) {
     if (s->pixels.size() != s->points.size())
       detect::project_points(s->points, c_.image, s->pixels);

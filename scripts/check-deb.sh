@@ -1,9 +1,9 @@
 #!/bin/sh
 # Builds the Debian package with CPack, installs it with dpkg, checks that the binary (and the
-# OpenCV module it loads for the YOLO detector), unit,
-# configuration and LCM types jar land in their FHS places, that the service user exists and the
-# service is left disabled, rates the installed unit with systemd-analyze, then purges the package
-# (and the service user, when it did not exist before) so that the machine is left as it was.
+# OpenCV module it loads for the YOLO detector), unit, configuration and LCM types jar land in
+# their FHS places, that the service user exists and the service is left disabled, rates the
+# installed unit with systemd-analyze, then purges the package (and the service user, when it did
+# not exist before) so that the machine is left as it was.
 # Idempotent. As root: scripts/check-deb.sh [BUILD_DIR]   (default build/deb)
 set -eu
 

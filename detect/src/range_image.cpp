@@ -199,7 +199,8 @@ RangeImage build_range_image(std::span<const core::Point> points, std::span<cons
   // The points kept and their pixels; with the pixels, what the returns add up to per
   // pixel. The cells are spread over megabytes and the points jump between them, so each one is
   // fetched a few points ahead.
-  img.points_.reserve(points.size());
+  if (img.points_.capacity() < points.size())  // headroom, as the images vary in size
+    img.points_.reserve(points.size() + points.size() / 4);
   ws.pixel_of_point.clear();
   constexpr std::size_t kAhead = 8;
   for (std::size_t i = 0; i < points.size(); ++i) {

@@ -190,6 +190,42 @@ TEST_CASE("an image built without its pixels has the same points per pixel and b
   CHECK(again.classes() == full.classes());
 }
 
+TEST_CASE("an image built into a recycled image's buffers is the one built afresh") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> lateral(-3.0, 3.0), height(-1.5, 1.5);
+  const auto cloud = [&](int n) {
+    std::vector<core::Point> pts;
+    for (int i = 0; i < n; ++i)
+      pts.push_back(i % 13 == 0 ? point(0, 0, 0) : point(8, lateral(rng), height(rng), i % 256));
+    return pts;
+  };
+  const auto big = cloud(6000), small = cloud(900);
+  const auto c = small_config();
+  detect::RangeImageWorkspace fresh_ws;
+  const auto fresh = detect::build_range_image(small, c, 5, fresh_ws);
+  // A larger image with its pixels, then one without, each handed back before the next build.
+  detect::RangeImageWorkspace ws;
+  detect::recycle(detect::build_range_image(big, c, 1, ws), ws);
+  const auto points_only =
+      detect::build_range_image(small, c, 5, ws, detect::RangeImageContent::points);
+  CHECK_FALSE(points_only.has_pixels());
+  REQUIRE(points_only.points().size() == fresh.points().size());
+  detect::recycle(detect::build_range_image(big, c, 2, ws), ws);
+  const auto reused = detect::build_range_image(small, c, 5, ws);
+  REQUIRE(reused.points().size() == fresh.points().size());
+  for (std::size_t k = 0; k < fresh.points().size(); ++k) {
+    REQUIRE(reused.points()[k].y == fresh.points()[k].y);
+    REQUIRE(points_only.points()[k].z == fresh.points()[k].z);
+  }
+  const detect::PixelRect whole{0, 0, c.width, c.height};
+  CHECK(reused.points_in_box(whole) == fresh.points_in_box(whole));
+  CHECK(points_only.points_in_box(whole) == fresh.points_in_box(whole));
+  CHECK(reused.image() == fresh.image());
+  CHECK(reused.classes() == fresh.classes());
+  CHECK(reused.range() == fresh.range());
+  CHECK(reused.t_ns == 5);
+}
+
 TEST_CASE("range image configuration errors name the parameter") {
   auto c = small_config();
   c.width = 2;
