@@ -38,7 +38,7 @@ target_link_libraries(uavtrack_bench_command PRIVATE uavtrack_pipeline_bench)
 
 # The benchmarks' own program, built beside `uavtrack` (`bench bag` runs that `uavtrack replay`).
 add_executable(uavtrack-bench main.cpp $<TARGET_OBJECTS:uavtrack_alloc_counter>)
-target_link_libraries(uavtrack-bench PRIVATE uavtrack_bench_command)
+target_link_libraries(uavtrack-bench PRIVATE uavtrack_bench_command uavtrack_config)
 set_target_properties(uavtrack-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/daemon)
 add_dependencies(uavtrack-bench uavtrack)
 uavtrack_warnings(uavtrack-bench)

@@ -12,6 +12,6 @@ add_dependencies(uavtrack uavtrack_version_source)
 target_include_directories(uavtrack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack PRIVATE uavtrack_replay_command uavtrack_run uavtrack_record_command uavtrack_sim_command uavtrack_eval_command
                                        uavtrack_detect_command uavtrack_info_command uavtrack_watch_command
-                                       uavtrack_emulator uavtrack_horizon_feed CLI11::CLI11)
+                                       uavtrack_emulator uavtrack_horizon_feed uavtrack_config CLI11::CLI11)
 uavtrack_warnings(uavtrack)
 install(TARGETS uavtrack RUNTIME DESTINATION bin)

@@ -9,6 +9,7 @@
 #include "driver_commands.hpp"
 #include "eval_command.hpp"
 #include "info_command.hpp"
+#include "memory_policy.hpp"
 #include "record_command.hpp"
 #include "replay_command.hpp"
 #include "run_command.hpp"
@@ -18,9 +19,8 @@
 
 namespace {
 // The daemon's signal mask, before anything else of the process runs: the shared libraries'
-// initialisers (OpenCV's take most of 20 ms) run after the functions in .preinit_array, and a
-// SIGTERM from the service manager meanwhile must wait for the main loop rather than kill a
-// process half set up.
+// initialisers run after the functions in .preinit_array, and a SIGTERM from the service manager
+// meanwhile must wait for the main loop rather than kill a process half set up.
 void block_daemon_signals_first(int argc, char** argv, char** /*envp*/) {
   if (argc > 1 && std::string_view(argv[1]) == "run") uavtrack::run::block_daemon_signals();
 }
@@ -29,6 +29,7 @@ void block_daemon_signals_first(int argc, char** argv, char** /*envp*/) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  uavtrack::config::keep_freed_memory();
   CLI::App app{"uavtrack: track a UAV with a Livox Horizon and broadcast its state over LCM"};
   app.set_version_flag("--version", uavtrack::version_line());
   app.require_subcommand(1);

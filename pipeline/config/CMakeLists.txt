@@ -4,7 +4,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_library(uavtrack_config STATIC daemon_config.cpp lcm_url.cpp log_throttle.cpp logging.cpp)
+add_library(uavtrack_config STATIC daemon_config.cpp lcm_url.cpp log_throttle.cpp logging.cpp
+                                   memory_policy.cpp)
 target_include_directories(uavtrack_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uavtrack_config PUBLIC uavtrack_core uavtrack_detect uavtrack_driver_codec Eigen3::Eigen
                                              spdlog::spdlog PRIVATE yaml-cpp)

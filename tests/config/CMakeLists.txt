@@ -21,3 +21,5 @@ uavtrack_add_test(config_opencv_module_loader test_opencv_module_loader.cpp
                   LIBS uavtrack_opencv_loader)
 target_compile_definitions(config_opencv_module_loader PRIVATE
                            UAVTRACK_VERSION="${PROJECT_VERSION}")
+
+uavtrack_add_test(config_memory_policy test_memory_policy.cpp LIBS uavtrack_config)
