@@ -27,8 +27,8 @@ TEST_CASE("uavtrack has no bench subcommand and does not replace operator new") 
 }
 
 TEST_CASE("uavtrack and uavtrack-bench start without OpenCV, which their module brings") {
-  // OpenCV and the libraries it pulls in were two thirds of the process start; what needs it
-  // (the YOLO detector, the detect command's pictures) loads libuavtrack_opencv.so.
+  // OpenCV and the libraries it pulls in were about three fifths of the process start; what needs
+  // it (the YOLO detector, the detect command's pictures) loads libuavtrack_opencv.so.
   for (const std::string binary : {UAVTRACK_BINARY, UAVTRACK_BENCH_BINARY}) {
     const Output libraries = run("ldd " + binary);
     INFO(binary);

@@ -1,9 +1,9 @@
 #pragma once
 // What the OpenCV module (libuavtrack_opencv.so) gives: the parts of detection built on OpenCV,
 // the YOLO detector and the picture of a range image with its detections. A process loads it
-// when it first needs one of them, so that one that needs neither (every replay, the daemon
-// with the built-in detector) does not load OpenCV and the libraries it pulls in, which were
-// two thirds of its start. Only this header's types cross between the module and the process.
+// when it first needs one of them, so that one that needs neither (a replay or the daemon with
+// the built-in detector) does not load OpenCV and the libraries it pulls in, which were about
+// three fifths of its start. Only this header's types cross between the module and the process.
 
 #include <cstddef>
 #include <memory>
