@@ -16,8 +16,10 @@ set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 set(CPACK_STRIP_FILES ON)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # liblcm, libyaml-cpp, libspdlog, libsystemd, ...
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "systemd")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # liblcm, libyaml-cpp, libspdlog, ...
+# Opened on demand (driver/on_demand), so not among the binary's linked libraries that shlibdeps
+# reads: libpcap for captures, libsystemd for the service manager's notifications.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "systemd, libpcap0.8, libsystemd0")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "liblcm-bin, liblcm-java, default-jre")
 
 set(UAVTRACK_DEB_CONFFILE ${CMAKE_INSTALL_FULL_SYSCONFDIR}/uavtrack/uavtrack.yaml)

@@ -64,6 +64,15 @@ check "the installed binary loads its module for the YOLO detector" \
   "/usr/bin/uavtrack replay /etc/uavtrack/uavtrack.yaml --config /etc/uavtrack/uavtrack.yaml \
      --set detect.detector=yolo --set detect.yolo.model_path=/etc/uavtrack/uavtrack.yaml 2>&1 |
    grep -q 'not an ONNX model'"
+check "Depends names libpcap0.8 and libsystemd0, which the binary opens on demand" \
+  "dpkg-deb --field '$DEB' Depends | grep -q 'libpcap0.8' &&
+   dpkg-deb --field '$DEB' Depends | grep -q 'libsystemd0'"
+# A pcap file header and no record: read through libpcap, which the binary opens on demand.
+capture=$(mktemp --suffix=.pcap)
+printf '\324\303\262\241\002\000\004\000\000\000\000\000\000\000\000\000\377\377\000\000\001\000\000\000' >"$capture"
+check "the installed binary reads a capture through libpcap" \
+  "/usr/bin/uavtrack replay '$capture' 2>&1 | grep -q '^records   0 read'"
+rm -f "$capture"
 check "unit $UNIT" "test -f $UNIT"
 check "configuration /etc/uavtrack/uavtrack.yaml, a conffile" \
   "dpkg-query -W -f='\${Conffiles}' uavtrack | grep -q /etc/uavtrack/uavtrack.yaml"

@@ -93,6 +93,8 @@ int run(const config::ConfigArgs& args) {
     return 1;
   }
   service::SystemdNotifier notifier;
+  if (!notifier.error().empty())
+    spdlog::error("systemd listens, but is not told that the daemon is up: {}", notifier.error());
   TrackerHeartbeat heartbeat(notifier);
   lcm_io::LcmStatePublisher state_publisher(lcm, cfg.lcm.state_channel);
   lcm_io::LcmStatusPublisher status_publisher(lcm, cfg.lcm.status_channel);

@@ -5,20 +5,52 @@
 #include <cstdlib>
 #include <string>
 
+#include "uavtrack/driver/on_demand_library.hpp"
+
 namespace uavtrack::service {
+
+namespace {
+
+struct LibSystemdFunctions {
+  decltype(&::sd_notify) notify;
+  decltype(&::sd_watchdog_enabled) watchdog_enabled;
+  std::string error;  // empty when libsystemd and both functions were found
+};
+
+// libsystemd, opened the first time a notifier runs under a service manager (thread-safe).
+const LibSystemdFunctions& libsystemd() {
+  static const LibSystemdFunctions functions = [] {
+    static driver::OnDemandLibrary lib(UAVTRACK_LIBSYSTEMD_SONAME, "libsystemd0");
+    LibSystemdFunctions f{};
+    lib.bind(f.notify, "sd_notify");
+    lib.bind(f.watchdog_enabled, "sd_watchdog_enabled");
+    f.error = lib.error();
+    return f;
+  }();
+  return functions;
+}
+
+}  // namespace
 
 SystemdNotifier::SystemdNotifier() {
   const char* socket = std::getenv("NOTIFY_SOCKET");
-  enabled_ = socket != nullptr && socket[0] != '\0';
+  if (socket == nullptr || socket[0] == '\0') return;
+  const LibSystemdFunctions& lib = libsystemd();
+  if (!lib.error.empty()) {
+    error_ = lib.error;
+    return;
+  }
+  enabled_ = true;
+  notify_ = lib.notify;
   std::uint64_t usec = 0;
   // unset_environment = 0: threads and children started later see the same settings.
-  if (sd_watchdog_enabled(0, &usec) > 0) watchdog_ = std::chrono::microseconds(usec);
+  if (lib.watchdog_enabled(0, &usec) > 0) watchdog_ = std::chrono::microseconds(usec);
 }
 
 bool SystemdNotifier::send(std::string_view state) {
   if (!enabled_) return false;
   const std::string text(state);
-  return sd_notify(0, text.c_str()) > 0;
+  return notify_(0, text.c_str()) > 0;
 }
 
 bool SystemdNotifier::ready() { return send("READY=1"); }

@@ -1,11 +1,12 @@
 #pragma once
 // The service manager's notification protocol (sd_notify): READY when the pipeline is up,
 // STATUS lines while it waits, WATCHDOG pings, STOPPING. Outside systemd (no NOTIFY_SOCKET)
-// every call does nothing and reports false.
+// every call does nothing and reports false; libsystemd is opened only under a service manager.
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace uavtrack::service {
@@ -15,8 +16,10 @@ class SystemdNotifier {
   // Reads NOTIFY_SOCKET and the watchdog settings (sd_watchdog_enabled) of this process.
   SystemdNotifier();
 
-  // True when a service manager listens (Type=notify).
+  // True when a service manager listens (Type=notify) and libsystemd was there to tell it.
   bool enabled() const { return enabled_; }
+  // Why a service manager listens but is not told (libsystemd missing); empty otherwise.
+  const std::string& error() const { return error_; }
   // The watchdog period systemd expects pings within (WatchdogSec); zero when none.
   std::chrono::microseconds watchdog_interval() const { return watchdog_; }
 
@@ -34,6 +37,8 @@ class SystemdNotifier {
   bool send(std::string_view state);
 
   bool enabled_ = false;
+  int (*notify_)(int, const char*) = nullptr;  // sd_notify
+  std::string error_;
   std::chrono::microseconds watchdog_{0};
   std::atomic<std::int64_t> last_ping_ns_{0};
 };

@@ -55,6 +55,7 @@ TEST_CASE("outside systemd the notifier does nothing") {
   ::unsetenv("WATCHDOG_USEC");
   SystemdNotifier n;
   CHECK_FALSE(n.enabled());
+  CHECK(n.error().empty());
   CHECK(n.watchdog_interval().count() == 0);
   CHECK_FALSE(n.ready());
   CHECK_FALSE(n.watchdog_if_due(std::chrono::steady_clock::now()));
@@ -67,6 +68,7 @@ TEST_CASE("READY, STATUS, WATCHDOG and STOPPING reach the notification socket") 
   ::setenv("WATCHDOG_PID", std::to_string(getpid()).c_str(), 1);
   SystemdNotifier n;
   CHECK(n.enabled());
+  CHECK(n.error().empty());  // libsystemd, opened on demand, was found
   CHECK(n.watchdog_interval() == std::chrono::seconds(2));
 
   CHECK(n.status("waiting for the LiDAR\n(searching)"));
@@ -93,10 +95,14 @@ TEST_CASE("READY, STATUS, WATCHDOG and STOPPING reach the notification socket") 
 }
 
 TEST_CASE("a watchdog meant for another process is not ours") {
+  NotifySocket sock;
+  ::setenv("NOTIFY_SOCKET", sock.path().c_str(), 1);
   ::setenv("WATCHDOG_USEC", "2000000", 1);
   ::setenv("WATCHDOG_PID", "1", 1);
   SystemdNotifier n;
+  CHECK(n.enabled());
   CHECK(n.watchdog_interval().count() == 0);
+  ::unsetenv("NOTIFY_SOCKET");
   ::unsetenv("WATCHDOG_USEC");
   ::unsetenv("WATCHDOG_PID");
 }

@@ -38,6 +38,18 @@ TEST_CASE("uavtrack and uavtrack-bench start without OpenCV, which their module 
   }
 }
 
+TEST_CASE("uavtrack starts without libpcap and libsystemd, opened where a command needs them") {
+  // With what they pull in (D-Bus, compressors, libgcrypt), about a fifth of what was left of the
+  // process start; captures and the service manager's notifications open them on use.
+  for (const std::string binary : {UAVTRACK_BINARY, UAVTRACK_BENCH_BINARY}) {
+    const Output libraries = run("ldd " + binary);
+    INFO(binary);
+    REQUIRE(libraries.exit_code == 0);
+    CHECK(libraries.text.find("libpcap") == std::string::npos);
+    CHECK(libraries.text.find("libsystemd") == std::string::npos);
+  }
+}
+
 TEST_CASE("uavtrack-bench runs the tracker benchmark and counts allocations") {
   const Output r =
       run(std::string(UAVTRACK_BENCH_BINARY) + " tracker --scans 10 --reference-scans 5 --json -");

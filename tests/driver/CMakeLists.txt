@@ -11,3 +11,4 @@ uavtrack_add_test(driver_datagram_reader_test test_datagram_reader.cpp LIBS uavt
 uavtrack_add_test(driver_session_logic_test test_session_logic.cpp LIBS uavtrack_driver)
 uavtrack_add_test(driver_emulator_logic_test test_emulator_logic.cpp LIBS uavtrack_emulator)
 uavtrack_add_test(driver_session_emulator_test test_session_emulator.cpp LIBS uavtrack_emulator)
+uavtrack_add_test(driver_on_demand_library_test test_on_demand_library.cpp LIBS uavtrack_on_demand)

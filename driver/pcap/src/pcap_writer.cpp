@@ -1,12 +1,13 @@
 #include "uavtrack/driver/pcap_writer.hpp"
 
 #include <fcntl.h>
-#include <pcap/pcap.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+
+#include "libpcap_functions.hpp"
 
 namespace uavtrack::driver {
 
@@ -15,7 +16,12 @@ constexpr std::size_t kFlushEvery = 32;  // records
 }
 
 PcapWriter::PcapWriter(const std::string& path) : path_(path), frame_(65536) {
-  pcap_t* p = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, 65535, PCAP_TSTAMP_PRECISION_NANO);
+  const LibPcapFunctions& lib = libpcap();
+  if (!lib.error.empty()) {
+    error_ = path + ": " + lib.error;
+    return;
+  }
+  pcap_t* p = lib.open_dead_with_tstamp_precision(DLT_EN10MB, 65535, PCAP_TSTAMP_PRECISION_NANO);
   if (p == nullptr) {
     error_ = path + ": cannot create a pcap handle";
     return;
@@ -26,9 +32,9 @@ PcapWriter::PcapWriter(const std::string& path) : path_(path), frame_(65536) {
     error_ = path + ": " + std::strerror(errno);
     return;
   }
-  pcap_dumper_t* d = pcap_dump_fopen(p, file_);
+  pcap_dumper_t* d = lib.dump_fopen(p, file_);
   if (d == nullptr) {
-    error_ = path + ": " + pcap_geterr(p);
+    error_ = path + ": " + lib.geterr(p);
     std::fclose(file_);
     file_ = nullptr;
     return;
@@ -40,7 +46,7 @@ PcapWriter::PcapWriter(const std::string& path) : path_(path), frame_(65536) {
 
 PcapWriter::~PcapWriter() {
   close();
-  if (pcap_ != nullptr) pcap_close(static_cast<pcap_t*>(pcap_));
+  if (pcap_ != nullptr) libpcap().close(static_cast<pcap_t*>(pcap_));
 }
 
 bool PcapWriter::write(std::int64_t t_ns, const UdpDatagram& d) {
@@ -52,7 +58,8 @@ bool PcapWriter::write(std::int64_t t_ns, const UdpDatagram& d) {
   h.ts.tv_usec = static_cast<suseconds_t>(t_ns % 1'000'000'000);  // ns with nano precision
   h.caplen = h.len = static_cast<bpf_u_int32>(n);
   errno = 0;
-  pcap_dump(static_cast<u_char*>(dumper_), &h, frame_.data());  // returns nothing: ask the stream
+  libpcap().dump(static_cast<u_char*>(dumper_), &h,
+                 frame_.data());  // returns nothing: ask the stream
   ++records_;
   bytes_ += 16 + n;
   record_ends_.push_back(bytes_);
@@ -69,7 +76,8 @@ bool PcapWriter::check_stream(const char* what) {
 bool PcapWriter::flush() {
   if (!ok()) return false;
   errno = 0;
-  if (pcap_dump_flush(static_cast<pcap_dumper_t*>(dumper_)) != 0) return fail(errno, "flushing");
+  if (libpcap().dump_flush(static_cast<pcap_dumper_t*>(dumper_)) != 0)
+    return fail(errno, "flushing");
   flushed_records_ = records_;
   flushed_bytes_ = bytes_;
   record_ends_.assign(1, bytes_);
@@ -79,7 +87,7 @@ bool PcapWriter::flush() {
 bool PcapWriter::close() {
   if (dumper_ == nullptr) return !failed_;
   if (!flush()) return false;  // fail() closed the file
-  pcap_dump_close(static_cast<pcap_dumper_t*>(dumper_));
+  libpcap().dump_close(static_cast<pcap_dumper_t*>(dumper_));
   dumper_ = nullptr;
   file_ = nullptr;
   return true;
@@ -89,7 +97,7 @@ bool PcapWriter::fail(int err, const char* what) {
   failed_ = true;
   // Closing writes what the stream still buffers, as far as it goes; then the file is cut back to
   // the last record that is whole in it.
-  pcap_dump_close(static_cast<pcap_dumper_t*>(dumper_));
+  libpcap().dump_close(static_cast<pcap_dumper_t*>(dumper_));
   dumper_ = nullptr;
   file_ = nullptr;
   std::uint64_t keep_bytes = flushed_bytes_;
