@@ -70,24 +70,42 @@ std::vector<Cluster> euclidean_clusters(std::span<const Eigen::Vector3f> points,
         }
     near_start[k + 1] = static_cast<std::uint32_t>(near.size());
   }
+  // order[start[c], free_end[c]): the points of cell c in no cluster yet. A point that joins one
+  // leaves that range (swapped with its last), so it is not looked at again: a dense cell costs
+  // each neighbour its points still free, not all of them. The clusters are the same.
+  std::vector<std::uint32_t> free_end(start.begin() + 1, start.end()), slot(n);
+  for (std::uint32_t o = 0; o < n; ++o) slot[order[o]] = o;
+  const auto take = [&](std::uint32_t j) {
+    const std::uint32_t last = --free_end[cell_of_point[j]];
+    const std::uint32_t moved = order[last];
+    order[slot[j]] = moved;
+    slot[moved] = slot[j];
+    order[last] = j;
+    slot[j] = last;
+  };
   std::vector<std::uint8_t> seen(points.size(), 0);
   std::vector<Cluster> clusters;
   std::vector<std::uint32_t> queue;
   for (std::size_t seed = 0; seed < points.size(); ++seed) {
     if (seen[seed]) continue;
     seen[seed] = 1;
+    take(static_cast<std::uint32_t>(seed));
     queue.assign(1, static_cast<std::uint32_t>(seed));
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const std::uint32_t i = queue[q];
       const std::uint32_t ci = cell_of_point[i];
       for (std::uint32_t e = near_start[ci]; e < near_start[ci + 1]; ++e) {
         const std::uint32_t k = near[e];
-        for (std::uint32_t o = start[k]; o < start[k + 1]; ++o)
-          if (const std::uint32_t j = order[o];
-              !seen[j] && (points[j] - points[i]).squaredNorm() <= tol2) {
-            seen[j] = 1;
-            queue.push_back(j);
+        for (std::uint32_t o = start[k]; o < free_end[k];) {
+          const std::uint32_t j = order[o];
+          if ((points[j] - points[i]).squaredNorm() > tol2) {
+            ++o;
+            continue;
           }
+          seen[j] = 1;
+          take(j);  // order[o] is now a point not looked at yet
+          queue.push_back(j);
+        }
       }
     }
     if (static_cast<int>(queue.size()) < config.min_points) continue;

@@ -1,6 +1,8 @@
 // Box to 3D: Euclidean clusters on hand-made clouds, the nearest cluster that fits the UAV, and
 // the motion-compensated centre of a moving UAV's streak.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "detect_test_clouds.hpp"
 #include "uavtrack/detect/box_to_3d.hpp"
@@ -23,6 +25,87 @@ TEST_CASE("points closer than the tolerance join, small clusters are dropped, ne
   std::vector<Eigen::Vector3f> split{{0, 0, 0}, {0.15F, 0, 0}, {0.5F, 0, 0}, {0.6F, 0, 0}};
   CHECK(detect::euclidean_clusters(split, detect::ClusterConfig{0.2, 1}).size() == 2);
   CHECK(detect::euclidean_clusters(split, detect::ClusterConfig{0.4, 1}).size() == 1);
+}
+
+namespace {
+// The clusters by definition: every pair of points compared, components by union-find, each
+// cluster's members ascending, clusters in the order of their first member, then by range.
+std::vector<detect::Cluster> clusters_of_every_pair(const std::vector<Eigen::Vector3f>& pts,
+                                                    const detect::ClusterConfig& c) {
+  std::vector<std::size_t> parent(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const auto tol2 = static_cast<float>(c.tolerance_m * c.tolerance_m);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = i + 1; j < pts.size(); ++j)
+      if ((pts[j] - pts[i]).squaredNorm() <= tol2) parent[root(j)] = root(i);
+  std::vector<detect::Cluster> out;
+  std::vector<int> cluster_of_root(pts.size(), -1);
+  std::vector<std::vector<std::uint32_t>> members;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    int& k = cluster_of_root[root(i)];
+    if (k < 0) {
+      k = static_cast<int>(members.size());
+      members.emplace_back();
+    }
+    members[static_cast<std::size_t>(k)].push_back(static_cast<std::uint32_t>(i));
+  }
+  for (auto& m : members) {
+    if (static_cast<int>(m.size()) < c.min_points) continue;
+    detect::Cluster cl;
+    cl.members = m;
+    cl.min = Eigen::Vector3d::Constant(1e300);
+    cl.max = Eigen::Vector3d::Constant(-1e300);
+    for (std::uint32_t i : m) {
+      const Eigen::Vector3d p = pts[i].cast<double>();
+      cl.centre += p;
+      cl.min = cl.min.cwiseMin(p);
+      cl.max = cl.max.cwiseMax(p);
+    }
+    cl.centre /= static_cast<double>(m.size());
+    out.push_back(std::move(cl));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const detect::Cluster& a, const detect::Cluster& b) {
+    return a.range_m() < b.range_m();
+  });
+  return out;
+}
+}  // namespace
+
+TEST_CASE("the clusters are those of comparing every pair of points, dense and sparse alike") {
+  // Dense blobs (many points per tolerance cell, the ground near the sensor), chains that link
+  // blobs across cells, and scattered points; every result compared exactly.
+  for (const std::uint32_t seed : {1U, 2U, 3U, 4U, 5U, 6U}) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0F, 1.0F);
+    std::vector<Eigen::Vector3f> pts;
+    for (int blob = 0; blob < 6; ++blob) {
+      const Eigen::Vector3f c(3.0F * u(rng), 3.0F * u(rng), u(rng));
+      const float spread = 0.05F + 0.3F * (u(rng) + 1.0F);
+      for (int i = 0; i < 150; ++i)
+        pts.push_back(c + spread * Eigen::Vector3f(u(rng), u(rng), u(rng)));
+    }
+    for (int i = 0; i < 300; ++i) pts.emplace_back(4.0F * u(rng), 4.0F * u(rng), u(rng));
+    std::shuffle(pts.begin(), pts.end(), rng);
+    for (const detect::ClusterConfig c :
+         {detect::ClusterConfig{0.2, 1}, detect::ClusterConfig{0.2, 8},
+          detect::ClusterConfig{0.6, 10}}) {
+      INFO("seed " << seed << ", tolerance " << c.tolerance_m << ", min_points " << c.min_points);
+      const auto got = detect::euclidean_clusters(pts, c);
+      const auto want = clusters_of_every_pair(pts, c);
+      REQUIRE(got.size() == want.size());
+      CHECK(got.size() > 1);
+      for (std::size_t k = 0; k < got.size(); ++k) {
+        CHECK(got[k].members == want[k].members);
+        CHECK(got[k].centre == want[k].centre);
+        CHECK(got[k].min == want[k].min);
+        CHECK(got[k].max == want[k].max);
+      }
+    }
+  }
 }
 
 TEST_CASE("the box's nearest cluster that fits the UAV is the detection") {
