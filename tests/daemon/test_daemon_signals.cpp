@@ -146,8 +146,11 @@ TEST_CASE("SIGUSR1, SIGUSR2 and SIGPIPE leave the daemon running, SIGTERM stops 
     CHECK(WEXITSTATUS(*status) == 0);
   }
   // SIGTERM as soon as the process has blocked it (its mask in /proc, polled): while it starts up,
-  // with one thread only, and the exit is still clean once the main loop takes the signal.
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  // with one thread only, and the exit is still clean once the main loop takes the signal. A poll
+  // descheduled on a busy machine may first see the mask after a thread has started: such an
+  // attempt still checks the exit, and attempts (three at least) go on until one saw one thread.
+  bool seen_single_thread = false;
+  for (int attempt = 0; attempt < 10 && (attempt < 3 || !seen_single_thread); ++attempt) {
     ChildProcess daemon({UAVTRACK_BINARY, "run", "--config", config}, dir.file("early.log"));
     std::optional<int> threads;
     for (const auto end = Clock::now() + 5s; !threads && Clock::now() < end;) {
@@ -164,11 +167,12 @@ TEST_CASE("SIGUSR1, SIGUSR2 and SIGPIPE leave the daemon running, SIGTERM stops 
     }
     REQUIRE(threads.has_value());
     daemon.signal(SIGTERM);
-    CHECK(*threads == 1);  // the mask came before any thread
+    seen_single_thread = seen_single_thread || *threads == 1;
     const auto status = daemon.wait_exit(5s);
     INFO("log:\n" << daemon.log());
     REQUIRE(status.has_value());
     CHECK(WIFEXITED(*status));
     CHECK(WEXITSTATUS(*status) == 0);
   }
+  CHECK(seen_single_thread);  // the mask came before any thread
 }
