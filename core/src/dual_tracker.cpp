@@ -513,7 +513,7 @@ class DualTracker::Impl {
  public:
   explicit Impl(const DualTrackerConfig& c)
       : c_(validated(c)),
-        window_(c.window_capacity, c.cell_size_m),
+        window_(c.window_capacity, c.cell_size_m, c.index_on_push),
         scene_(c.scene),
         cv_(c.model == MotionModel::imm
                 ? std::unique_ptr<ModelTracker>(std::make_unique<TrackerImpl<CtCartesian>>(c))

@@ -12,7 +12,7 @@ WeightedMean gather(const ScanWindow& window, const GatherQuery& q, const Weight
     const double scan_age_s = to_seconds(q.t_scan - e.t_ns);
     const Eigen::Vector3d centre =
         q.motion_compensated ? Eigen::Vector3d(q.centre - scan_age_s * q.velocity) : q.centre;
-    e.grid.for_each_within(centre, q.radius_m, [&](const Point& p) {
+    e.grid().for_each_within(centre, q.radius_m, [&](const Point& p) {
       const double age_s = to_seconds(q.t_scan - p.t_ns);
       mean.add(p, decay_weight(w, age_s, q.horizon_s), age_s);
     });
@@ -30,7 +30,7 @@ void gather_points(const ScanWindow& window, const GatherQuery& q, const Weighti
     const Eigen::Vector3d shift =
         q.motion_compensated ? Eigen::Vector3d(scan_age_s * q.velocity) : Eigen::Vector3d::Zero();
     const Eigen::Vector3d centre = q.centre - shift;
-    e.grid.for_each_within(centre, q.radius_m, [&](const Point& p) {
+    e.grid().for_each_within(centre, q.radius_m, [&](const Point& p) {
       const double age_s = to_seconds(q.t_scan - p.t_ns);
       const double weight = decay_weight(w, age_s, q.horizon_s);
       if (!(weight > 0.0)) return;

@@ -1,10 +1,20 @@
 #include "uavtrack/core/scan_window.hpp"
 
+#include <cstddef>
+
 namespace uavtrack::core {
 
-ScanWindow::ScanWindow(int capacity, double cell_size_m)
-    : entries_(static_cast<std::size_t>(capacity < 1 ? 1 : capacity),
-               Entry{0, ScanGrid(cell_size_m)}) {}
+ScanWindow::ScanWindow(int capacity, double cell_size_m, bool index_on_push)
+    : index_on_push_(index_on_push),
+      entries_(static_cast<std::size_t>(capacity < 1 ? 1 : capacity), Entry(cell_size_m)) {}
+
+const ScanGrid& ScanWindow::Entry::grid() const {
+  if (!indexed_) {
+    grid_.build(points_);
+    indexed_ = true;
+  }
+  return grid_;
+}
 
 void ScanWindow::push(const ScanView& scan, const IndexRegion* region) {
   const std::size_t total = scan.points.size();
@@ -41,7 +51,15 @@ void ScanWindow::push(const ScanView& scan, const IndexRegion* region) {
   newest_ = (newest_ + 1) % capacity();
   Entry& e = entries_[static_cast<std::size_t>(newest_)];
   e.t_ns = scan.t_ns;
-  e.grid.build(std::span<const Point>(staging_.data(), kept));
+  if (index_on_push_) {
+    e.grid_.build(std::span<const Point>(staging_.data(), kept));
+    e.indexed_ = true;
+  } else {
+    // Copied (not swapped with staging_): an entry's buffer then holds what the scan kept, few
+    // points while a track runs, where staging_ must hold a whole scan.
+    e.points_.assign(staging_.begin(), staging_.begin() + static_cast<std::ptrdiff_t>(kept));
+    e.indexed_ = false;
+  }
   if (size_ < capacity()) ++size_;
 }
 

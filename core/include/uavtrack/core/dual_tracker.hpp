@@ -97,6 +97,10 @@ struct DualTrackerConfig {
   // track was when it arrived, so max_search_radius_m + 2 m (velocity error over the window);
   // without, the UAV's motion over the dense window is added (10 m/s * 0.5 s).
   double index_radius_m = 0.0;
+  // Index each scan as it arrives rather than when first gathered (ScanWindow): live, the scan a
+  // track starts on then indexes no backlog of the scans kept while waiting, and stalls no state.
+  // The states are the same either way. Not a configuration key.
+  bool index_on_push = false;
   // A scan this much older than the previous one means the sensor clock restarted (reboot): the
   // window is emptied and the track continues on the new clock. Less: the scan is rejected.
   double clock_reset_s = 1.0;

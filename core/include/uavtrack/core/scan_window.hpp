@@ -48,15 +48,28 @@ inline bool accept_point(const Point& p, PointCounters& counters) {
 
 class ScanWindow {
  public:
-  struct Entry {
+  class Entry {
+   public:
+    explicit Entry(double cell_size_m) : grid_(cell_size_m) {}
     TimeNs t_ns = 0;
-    ScanGrid grid;
+    // The scan's points indexed (at the first call, unless indexed at its push): while no track
+    // runs nothing gathers, and a scan that leaves the window before a track starts is never
+    // indexed.
+    const ScanGrid& grid() const;
+
+   private:
+    friend class ScanWindow;
+    mutable ScanGrid grid_;
+    mutable bool indexed_ = true;
+    std::vector<Point> points_;  // the points to index, until indexed
   };
 
-  explicit ScanWindow(int capacity = 50, double cell_size_m = 0.5);
+  // index_on_push: each scan is indexed as it is pushed; otherwise when first read (grid()), so
+  // that a scan nothing reads is never indexed (no track: every point of the scan is kept).
+  explicit ScanWindow(int capacity = 50, double cell_size_m = 0.5, bool index_on_push = false);
 
   // Adds a scan as the newest, dropping the oldest when full; invalid points are counted, not kept.
-  // With a region, only the points inside it are indexed.
+  // With a region, only the points inside it are kept.
   void push(const ScanView& scan, const IndexRegion* region = nullptr);
   void clear();
 
@@ -69,6 +82,7 @@ class ScanWindow {
  private:
   std::size_t drop_static(std::size_t kept, const IndexRegion& region);
 
+  bool index_on_push_;
   std::vector<Entry> entries_;
   std::vector<Point> staging_;
   int newest_ = -1;
