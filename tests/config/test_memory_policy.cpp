@@ -18,9 +18,14 @@
 #endif
 
 TEST_CASE("after keep_freed_memory a large buffer comes from the heap and stays when freed") {
-  REQUIRE(uavtrack::config::keep_freed_memory());
+  const bool set = uavtrack::config::keep_freed_memory();
+#ifndef UAVTRACK_TEST_SANITIZED
+  REQUIRE(set);
+#else
+  (void)set;  // AddressSanitizer's mallopt refuses glibc's settings: the buffer is checked alone
+#endif
   constexpr std::size_t kSize = 8 * 1024 * 1024;  // far above glibc's first threshold, 128 KiB
-  const struct mallinfo2 before = mallinfo2();
+  [[maybe_unused]] const struct mallinfo2 before = mallinfo2();  // unread under ASan
   void* p = std::malloc(kSize);
   REQUIRE(p != nullptr);
   std::memset(p, 1, kSize);
