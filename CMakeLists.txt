@@ -42,6 +42,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 
+include(cmake/soname.cmake)
+
 # Bottom up: each folder includes and links only those above it in this list.
 add_subdirectory(core)
 add_subdirectory(detect)
